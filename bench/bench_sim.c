@@ -79,10 +79,11 @@ int main(int argc, char **argv) {
         man.cycles = 11;
         tr.nrows = 0;
         double c0 = thread_cpu_s(), t0 = rr_clock_s();
-        int st = rr_simulate(&m, &man, &o, &tr, res, NULL, NULL);
+        rr_diag rd;
+        int st = rr_simulate(&m, &man, &o, &tr, res, NULL, NULL, &rd);
         double el = rr_clock_s() - t0, cpu = thread_cpu_s() - c0;
         if (st != RR_OK) {
-            fprintf(stderr, "bench_sim: run failed: %s\n", res->error);
+            fprintf(stderr, "bench_sim: run failed: %s\n", rd.msg);
             return 2;
         }
         best = fmin(best, el);

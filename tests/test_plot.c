@@ -349,8 +349,7 @@ static void test_cycles_match_simulator(void) {
     rr_traj tr;
     RR_CHECK(rr_traj_init(&tr, 16) == RR_OK);
     rr_run_result *res = calloc(1, sizeof *res);
-    rr_maneuver man = sc.maneuver;
-    RR_CHECK(rr_simulate(&sc.model, &man, &sc.sim, &tr, res, NULL, NULL) == RR_OK);
+    RR_CHECK(rr_simulate(&sc.model, &sc.maneuver, &sc.sim, &tr, res, NULL, NULL, &d) == RR_OK);
     const rr_metrics *mt = &res->metrics;
     rr_cycle_stats cyc[RR_MAX_CYCLES];
     int n = rr_plot_cycles_from_traj(&tr, mt->t_spinout, cyc, RR_MAX_CYCLES);

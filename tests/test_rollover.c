@@ -40,8 +40,8 @@ static int run_scene(const char *scene, const char *const *sets, int nsets, run_
         return st;
     }
     RR_CHECK(rr_traj_init(&ro->traj, 8) == RR_OK);
-    rr_maneuver man = sc->maneuver;
-    ro->status = rr_simulate(&sc->model, &man, &sc->sim, &ro->traj, &ro->res, NULL, NULL);
+    ro->status =
+        rr_simulate(&sc->model, &sc->maneuver, &sc->sim, &ro->traj, &ro->res, NULL, NULL, NULL);
     if (sc_out)
         *sc_out = *sc;
     else
@@ -161,7 +161,7 @@ static void test_quasi_static_ramp(void) {
     rr_traj tr;
     RR_CHECK(rr_traj_init(&tr, 8) == RR_OK);
     rr_run_result *res = calloc(1, sizeof *res);
-    RR_CHECK(rr_simulate(&m, &man, &o, &tr, res, NULL, NULL) == RR_OK);
+    RR_CHECK(rr_simulate(&m, &man, &o, &tr, res, NULL, NULL, NULL) == RR_OK);
     const rr_metrics *mt = &res->metrics;
     RR_CHECK_MSG(!isnan(mt->t_first_lift) && !isnan(mt->t_rolled_over),
                  "first lift %.3f, rolled over %.3f", mt->t_first_lift, mt->t_rolled_over);

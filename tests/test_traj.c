@@ -1,11 +1,29 @@
-/* test_traj.c - channel and metadata tables, typed metadata, sampling and derivation of missing
- * channels. */
+/* test_traj.c - the status table, channel and metadata tables, typed metadata, sampling and
+ * derivation of missing channels. */
 #include <math.h>
 #include <string.h>
 
 #include "rollreplay/rr_rules.h"
 #include "rollreplay/rr_traj.h"
 #include "rr_test.h"
+
+/* every status code has its own name and text from the one table; outside it, a fixed text */
+static void test_status_table(void) {
+    RR_CHECK(RR_OK == 0 && RR_STATUS_COUNT > RR_EINTERRUPTED);
+    RR_CHECK(strcmp(rr_strerror(RR_OK), "ok") == 0);
+    RR_CHECK(strcmp(rr_status_name(RR_EIO), "RR_EIO") == 0);
+    RR_CHECK(strcmp(rr_strerror(RR_EINTERRUPTED), "interrupted") == 0);
+    for (int a = 0; a < RR_STATUS_COUNT; a++) {
+        RR_CHECK_MSG(rr_status_name(a) && rr_status_name(a)[0], "code %d has no name", a);
+        RR_CHECK_MSG(strcmp(rr_strerror(a), "unknown error") != 0, "code %d has no text", a);
+        for (int b = 0; b < a; b++)
+            RR_CHECK_MSG(strcmp(rr_strerror(a), rr_strerror(b)) != 0, "codes %d and %d: %s", a, b,
+                         rr_strerror(a));
+    }
+    RR_CHECK(strcmp(rr_strerror(RR_STATUS_COUNT), "unknown error") == 0);
+    RR_CHECK(strcmp(rr_strerror(-1), "unknown error") == 0);
+    RR_CHECK(rr_status_name(RR_STATUS_COUNT) == NULL && rr_status_name(-3) == NULL);
+}
 
 static void test_channel_names(void) {
     RR_CHECK(rr_channel_find("phi") == RR_CH_phi);
@@ -148,6 +166,7 @@ static void test_cycles_analytic_sine(void) {
 }
 
 int main(void) {
+    RR_RUN(test_status_table);
     RR_RUN(test_channel_names);
     RR_RUN(test_sample_interpolates);
     RR_RUN(test_derive_path);

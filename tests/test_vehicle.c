@@ -36,9 +36,10 @@ static void make_model(rr_model *m, rr_model_kind kind, int frozen, rr_load_path
 typedef struct run_out {
     rr_traj traj;
     rr_run_result res;
+    rr_diag diag;
 } run_out;
 
-static int run(const rr_model *m, rr_maneuver *man, double duration, double dt, double out_dt,
+static int run(const rr_model *m, const rr_maneuver *man, double duration, double dt, double out_dt,
                rr_integrator integ, run_out *ro) {
     rr_sim_opts o;
     rr_sim_opts_default(&o);
@@ -47,7 +48,7 @@ static int run(const rr_model *m, rr_maneuver *man, double duration, double dt, 
     o.output_dt = out_dt;
     o.integrator = integ;
     RR_ASSERT(rr_traj_init(&ro->traj, 16) == RR_OK);
-    return rr_simulate(m, man, &o, &ro->traj, &ro->res, NULL, NULL);
+    return rr_simulate(m, man, &o, &ro->traj, &ro->res, NULL, NULL, &ro->diag);
 }
 
 static double col_at(const rr_traj *tr, int ch, double t) {
@@ -421,8 +422,8 @@ static void test_nonfinite_stops(void) {
     int st = run(&m, &man, 2.0, 1e-3, 0.01, RR_INT_RK4, &ro);
     RR_CHECK_MSG(st == RR_ENONFINITE, "status %d, t_end %.3f, rolled over at %.3f", st,
                  ro.res.t_end, ro.res.metrics.t_rolled_over);
-    RR_CHECK(strstr(ro.res.error, "t = ") != NULL);
-    RR_CHECK(strstr(ro.res.error, "zu1=") != NULL);
+    RR_CHECK(strstr(ro.diag.msg, "t = ") != NULL);
+    RR_CHECK(strstr(ro.diag.msg, "zu1=") != NULL);
     RR_CHECK(ro.res.t_end < 2.0);
     /* the metrics stop at the last finite step: all finite */
     const rr_metrics *mt = &ro.res.metrics;
@@ -517,7 +518,6 @@ static void test_two_wheel_lift(void) {
 static void test_maneuvers(void) {
     rr_maneuver f;
     rr_maneuver_default(&f, RR_MAN_FISHHOOK);
-    rr_maneuver_reset(&f);
     const double A = 270 * RR_DEG;
     RR_CHECK_NEAR(rr_maneuver_eval(&f, 0.375), A, 1e-12, 0); /* 270/720 s */
     RR_CHECK_NEAR(rr_maneuver_eval(&f, 0.5), A, 1e-12, 0);
@@ -563,13 +563,13 @@ static void test_roll_rate_feedback(void) {
     man.roll_rate_feedback = 1;
     run_out ro;
     RR_CHECK(run(&m, &man, 6.0, 1e-3, 0.01, RR_INT_RK4, &ro) == RR_OK);
-    fprintf(stderr, "  roll-rate feedback countersteer at t = %.3f s\n", man.t_counter);
-    RR_CHECK(isfinite(man.t_counter));
-    RR_CHECK(man.t_counter > 120.0 / 720.0);
+    fprintf(stderr, "  roll-rate feedback countersteer at t = %.3f s\n", ro.res.t_countersteer);
+    RR_CHECK(isfinite(ro.res.t_countersteer));
+    RR_CHECK(ro.res.t_countersteer > 120.0 / 720.0);
     /* at the trigger the roll rate is at the threshold and the body is near its first peak */
-    double p = col_at(&ro.traj, RR_CH_p, man.t_counter);
+    double p = col_at(&ro.traj, RR_CH_p, ro.res.t_countersteer);
     RR_CHECK(fabs(p) < 2.5 * RR_DEG);
-    RR_CHECK(col_at(&ro.traj, RR_CH_swa, man.t_counter + 0.1) < man.amplitude_rad);
+    RR_CHECK(col_at(&ro.traj, RR_CH_swa, ro.res.t_countersteer + 0.1) < man.amplitude_rad);
     rr_traj_free(&ro.traj);
 }
 

@@ -20,24 +20,35 @@
 extern "C" {
 #endif
 
-/* Status codes: a fallible call returns int, RR_OK = 0, errors positive. */
+/* Status codes: a fallible call returns int, RR_OK = 0 on success (never 1, never a count),
+ * errors positive. The one table: X(name, description) in value order; the enum and
+ * rr_strerror are both generated from it, so a code cannot be added without its text. */
+#define RR_STATUS_CODES(X)                                                                         \
+    X(RR_OK, "ok")                                                                                 \
+    X(RR_EINVAL, "invalid argument")     /* invalid argument or value */                           \
+    X(RR_ENOMEM, "out of memory")        /* allocation failed */                                   \
+    X(RR_EIO, "input/output error")      /* file system or stream error */                         \
+    X(RR_EPARSE, "parse error")          /* malformed input file */                                \
+    X(RR_ERANGE, "value out of range")   /* value outside its valid range */                       \
+    X(RR_ENONFINITE, "non-finite state") /* a state or derivative became NaN or infinite */        \
+    X(RR_EGL, "OpenGL error")            /* OpenGL / context failure */                            \
+    X(RR_EEXIST, "output exists")        /* output exists and overwriting was not asked for */     \
+    X(RR_ENOTFOUND, "not found")         /* file, key or channel not found */                      \
+    X(RR_EUNSUPPORTED, "unsupported")    /* not supported by this build or this input */           \
+    X(RR_EINTERRUPTED, "interrupted") /* stopped on request (SIGINT/TERM): partial results kept */
+
 typedef enum rr_status {
-    RR_OK = 0,
-    RR_EINVAL,     /* invalid argument or value */
-    RR_ENOMEM,     /* allocation failed */
-    RR_EIO,        /* file system or stream error */
-    RR_EPARSE,     /* malformed input file */
-    RR_ERANGE,     /* value outside its valid range */
-    RR_ENONFINITE, /* a state or derivative became NaN or infinite */
-    RR_EGL,        /* OpenGL / context failure */
-    RR_EEXIST,     /* output exists and overwriting was not asked for */
-    RR_ENOTFOUND,  /* file, key or channel not found */
-    RR_EUNSUPPORTED,
-    RR_EINTERRUPTED /* stopped on request (SIGINT / SIGTERM): partial results are consistent */
+#define RR_STATUS_ENUM_(name, text) name,
+    RR_STATUS_CODES(RR_STATUS_ENUM_)
+#undef RR_STATUS_ENUM_
+        RR_STATUS_COUNT /* number of codes, not a code */
 } rr_status;
 
-/* Returns a static English description of a status code; never NULL. */
+/* Returns a static English description of a status code from the table; "unknown error" for a
+ * value outside it; never NULL. */
 const char *rr_strerror(int status);
+/* The code's name in the table ("RR_EIO"), NULL for a value outside it. */
+const char *rr_status_name(int status);
 
 /* Diagnostic filled by calls that parse or touch files: where and what went wrong. */
 typedef struct rr_diag {

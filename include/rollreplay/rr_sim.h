@@ -115,26 +115,37 @@ typedef struct rr_maneuver {
     /* table (hand-wheel angle vs time, linear between points, held after the last) */
     int n_table;
     double *table_t, *table_swa; /* owned by whoever filled them (rr_scene) */
-    /* runtime state of the feedback fishhook (set by rr_maneuver_reset / _observe) */
-    double t_counter; /* time the countersteer starts; INFINITY until triggered */
-    int fb_armed;
 } rr_maneuver;
 
+/* A maneuver's parameters are inputs only (const everywhere): what changes during a run, the
+ * feedback fishhook's countersteer, lives in an rr_steer beside it. */
 void rr_maneuver_default(rr_maneuver *m, rr_maneuver_kind kind);
-/* Resets runtime state before a run. */
-void rr_maneuver_reset(rr_maneuver *m);
-/* Hand-wheel angle at time t, rad. */
+/* Hand-wheel angle at time t, rad: the open-loop program (a feedback fishhook that has not been
+ * triggered holds +A; rr_steer_eval follows the trigger). */
 double rr_maneuver_eval(const rr_maneuver *m, double t);
-/* Next kink (ramp start or end) strictly after t, or INFINITY. Steps land exactly on these. */
+/* Next kink (ramp start or end) strictly after t, or INFINITY, of the open-loop program. */
 double rr_maneuver_next_breakpoint(const rr_maneuver *m, double t);
-/* Feeds the roll rate at the end of each step; the feedback fishhook triggers from it.
- * Returns 1 when the countersteer was triggered by this call. */
-int rr_maneuver_observe(rr_maneuver *m, double t, double roll_rate);
 /* Time the steering program ends (back to its final value), or the table's last time. */
 double rr_maneuver_end_time(const rr_maneuver *m);
 const char *rr_maneuver_kind_name(rr_maneuver_kind k);
 /* Checks parameters. Returns RR_OK or RR_ERANGE with d->key set. Nullable: d. */
 int rr_maneuver_check(const rr_maneuver *m, rr_diag *d);
+
+/* One run's steering: the maneuver (not owned, unchanged) and its run-time state. */
+typedef struct rr_steer {
+    const rr_maneuver *man;
+    double t_counter; /* feedback fishhook: countersteer start, INFINITY until triggered */
+    int fb_armed;     /* feedback fishhook: the roll rate has risen above the threshold */
+} rr_steer;
+/* Starts a run of man (nothing triggered yet). */
+void rr_steer_start(rr_steer *s, const rr_maneuver *man);
+/* Hand-wheel angle at time t, rad, with the countersteer where the feedback put it. */
+double rr_steer_eval(const rr_steer *s, double t);
+/* Next kink strictly after t, or INFINITY. Steps land exactly on these. */
+double rr_steer_next_breakpoint(const rr_steer *s, double t);
+/* Feeds the roll rate at the end of each step; the feedback fishhook triggers from it.
+ * Returns 1 when the countersteer was triggered by this call, else 0 (an event, not a status). */
+int rr_steer_observe(rr_steer *s, double t, double roll_rate);
 
 /* ---------------------------------------------------------------- state */
 /* Integrated state vector layout (both models use the same layout; the 3-DOF leaves heave, pitch
@@ -328,19 +339,29 @@ typedef void (*rr_progress_fn)(void *user, double t, double duration);
 
 typedef struct rr_run_result {
     rr_metrics metrics;
-    int status;         /* RR_OK or RR_ENONFINITE */
-    double t_end;       /* last time reached */
-    char error[512];    /* for RR_ENONFINITE: the time and the state named */
-    double t_model_end; /* last time of the 9-DOF model (t_end unless the continuation ran) */
-    double t_rest;      /* the continuation's body side met the road, NAN if not */
+    int status;               /* what rr_simulate returned: RR_OK, RR_ENONFINITE, RR_EINVAL, ... */
+    double t_end;             /* last time reached */
+    double t_model_end;       /* last time of the 9-DOF model (t_end unless the continuation ran) */
+    double t_rest;            /* the continuation's body side met the road, NAN if not */
+    double t_countersteer;    /* feedback fishhook: when the countersteer began, NAN if never */
+    double t_fail;            /* RR_ENONFINITE: the time of the failing state, else NAN */
+    double s_fail[RR_NSTATE]; /* RR_ENONFINITE: that state */
     long n_steps, n_rejected, n_derivs;
 } rr_run_result;
 
 /* Runs a simulation: inputs, step, metrics, record (sim_run.c). traj must be initialised; it is
- * filled with samples every output_dt (sized up front: no allocation inside the loop).
- * man's runtime state is reset first. Nullable: progress. Returns res->status. */
-int rr_simulate(const rr_model *m, rr_maneuver *man, const rr_sim_opts *o, rr_traj *traj,
-                rr_run_result *res, rr_progress_fn progress, void *user);
+ * filled with samples every output_dt (sized up front: no allocation inside the loop). man is
+ * only read (its run-time state is an rr_steer inside the run). Returns res->status: RR_OK;
+ * RR_ENONFINITE (the run stopped: traj and metrics hold the run up to the last finite step);
+ * RR_EINVAL (dt, duration, output_dt or speed not > 0: d->key names it); RR_ENOMEM; RR_ERANGE
+ * (the trajectory's metadata is full). On failure d says what (rr_run_explain's text).
+ * Nullable: progress, d. */
+int rr_simulate(const rr_model *m, const rr_maneuver *man, const rr_sim_opts *o, rr_traj *traj,
+                rr_run_result *res, rr_progress_fn progress, void *user, rr_diag *d);
+/* Why a run did not end well, in words, from res alone ("non-finite state at t = 1.234000 s:
+ * x=... zu1=..." for RR_ENONFINITE); "" for RR_OK. What rr_simulate puts in d->msg and the
+ * summary's simulation.error. Returns the length (truncated to n-1). */
+int rr_run_explain(const rr_run_result *res, char *buf, size_t n);
 
 /* Fills the trajectory metadata the model knows (format, program, model, the vehicle part below,
  * spinout_beta, tyre file name; RR_TRAJ_META_KEYS). Returns RR_OK or RR_ERANGE (the metadata is

@@ -69,7 +69,6 @@ int rr_cli_simulate_scene(const rr_scene *sc, const char *outdir, int force, rr_
         return 2;
     }
 
-    rr_maneuver man = sc->maneuver; /* runtime state is per run */
     rr_run_result *res = calloc(1, sizeof *res);
     if (!res) {
         rr_cli_error("simulate", RR_ENOMEM, NULL);
@@ -79,13 +78,14 @@ int rr_cli_simulate_scene(const rr_scene *sc, const char *outdir, int force, rr_
     if (!quiet)
         rr_cli_progress_start(&prog, "simulate", "sim-s", sc->sim.duration);
     double t0 = rr_clock_s();
-    st = rr_simulate(&sc->model, &man, &sc->sim, traj, res, quiet ? NULL : on_progress, &prog);
+    rr_diag rd; /* why the run stopped early */
+    st = rr_simulate(&sc->model, &sc->maneuver, &sc->sim, traj, res, quiet ? NULL : on_progress,
+                     &prog, &rd);
     double wall = rr_clock_s() - t0;
     if (!quiet)
         rr_cli_progress_finish(&prog, res->t_end);
     if (st != RR_OK && st != RR_ENONFINITE) {
-        fprintf(stderr, "rollreplay: %s: %s\n", sc->path,
-                res->error[0] ? res->error : rr_strerror(st));
+        rr_cli_error(sc->path, st, &rd);
         free(res);
         return 2;
     }
@@ -103,7 +103,7 @@ int rr_cli_simulate_scene(const rr_scene *sc, const char *outdir, int force, rr_
     }
     if (st == RR_ENONFINITE) {
         fprintf(stderr, "rollreplay: %s: the run stopped: %s (partial trajectory written to %s)\n",
-                sc->path, res->error, traj_path);
+                sc->path, rd.msg, traj_path);
         free(res);
         return 2;
     }

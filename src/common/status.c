@@ -10,35 +10,20 @@
 #define RR_VERSION_STRING "0.0.0"
 #endif
 
+/* both from the one table, RR_STATUS_CODES (rr_common.h) */
+#define RR_STATUS_TEXT_(name, text) [name] = text,
+#define RR_STATUS_NAME_(name, text) [name] = #name,
+static const char *const status_text[RR_STATUS_COUNT] = {RR_STATUS_CODES(RR_STATUS_TEXT_)};
+static const char *const status_name[RR_STATUS_COUNT] = {RR_STATUS_CODES(RR_STATUS_NAME_)};
+#undef RR_STATUS_TEXT_
+#undef RR_STATUS_NAME_
+
 const char *rr_strerror(int status) {
-    switch (status) {
-    case RR_OK:
-        return "ok";
-    case RR_EINVAL:
-        return "invalid argument";
-    case RR_ENOMEM:
-        return "out of memory";
-    case RR_EIO:
-        return "input/output error";
-    case RR_EPARSE:
-        return "parse error";
-    case RR_ERANGE:
-        return "value out of range";
-    case RR_ENONFINITE:
-        return "non-finite state";
-    case RR_EGL:
-        return "OpenGL error";
-    case RR_EEXIST:
-        return "output exists";
-    case RR_ENOTFOUND:
-        return "not found";
-    case RR_EUNSUPPORTED:
-        return "unsupported";
-    case RR_EINTERRUPTED:
-        return "interrupted";
-    default:
-        return "unknown error";
-    }
+    return status >= 0 && status < RR_STATUS_COUNT ? status_text[status] : "unknown error";
+}
+
+const char *rr_status_name(int status) {
+    return status >= 0 && status < RR_STATUS_COUNT ? status_name[status] : NULL;
 }
 
 const char *rr_version(void) { return RR_VERSION_STRING; }

@@ -151,7 +151,8 @@ static json_object *build(const rr_scene *sc, const rr_run_result *res) {
     put_num(sim, "t_model_end_s", res->t_model_end);
     put_num(sim, "t_rest_s", res->t_rest);
     put_str(sim, "status", res->status == RR_OK ? "ok" : rr_strerror(res->status));
-    put_str(sim, "error", res->status == RR_OK || !res->error[0] ? NULL : res->error);
+    char why[512];
+    put_str(sim, "error", rr_run_explain(res, why, sizeof why) > 0 ? why : NULL);
     put_int(sim, "steps", res->n_steps);
     put_int(sim, "rejected_steps", res->n_rejected);
     put_int(sim, "derivative_evaluations", res->n_derivs);

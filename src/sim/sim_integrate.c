@@ -12,12 +12,12 @@
 #include "rollreplay/rr_sim.h"
 #include "sim_internal.h"
 
-int rr_rk4_step_k1(const rr_model *m, const rr_model_cache *c, const rr_maneuver *man, rr_state *st,
+int rr_rk4_step_k1(const rr_model *m, const rr_model_cache *c, const rr_steer *sr, rr_state *st,
                    double h, const double k1[RR_NSTATE]) {
     double k2[RR_NSTATE], k3[RR_NSTATE], k4[RR_NSTATE], y[RR_NSTATE];
     const double t = st->t;
     int rc;
-    const double swa_mid = rr_maneuver_eval(man, t + 0.5 * h); /* k2 and k3: the same time */
+    const double swa_mid = rr_steer_eval(sr, t + 0.5 * h); /* k2 and k3: the same time */
     for (int i = 0; i < RR_NSTATE; i++)
         y[i] = st->s[i] + 0.5 * h * k1[i];
     if ((rc = rr_derivs_cached(m, c, y, swa_mid, k2, NULL)))
@@ -28,7 +28,7 @@ int rr_rk4_step_k1(const rr_model *m, const rr_model_cache *c, const rr_maneuver
         return rc;
     for (int i = 0; i < RR_NSTATE; i++)
         y[i] = st->s[i] + h * k3[i];
-    if ((rc = rr_derivs_cached(m, c, y, rr_maneuver_eval(man, t + h), k4, NULL)))
+    if ((rc = rr_derivs_cached(m, c, y, rr_steer_eval(sr, t + h), k4, NULL)))
         return rc;
     double z = 0.0; /* stays 0 while every y[i] is finite (inf * 0 and NaN * 0 are NaN) */
     for (int i = 0; i < RR_NSTATE; i++) {
@@ -46,10 +46,12 @@ int rr_step_rk4(const rr_model *m, const rr_maneuver *man, rr_state *st, double 
     double k1[RR_NSTATE];
     rr_model_cache c;
     rr_model_cache_init(m, &c);
-    int rc = rr_derivs_cached(m, &c, st->s, rr_maneuver_eval(man, st->t), k1, NULL);
+    rr_steer sr;
+    rr_steer_start(&sr, man);
+    int rc = rr_derivs_cached(m, &c, st->s, rr_steer_eval(&sr, st->t), k1, NULL);
     if (rc)
         return rc;
-    return rr_rk4_step_k1(m, &c, man, st, h, k1);
+    return rr_rk4_step_k1(m, &c, &sr, st, h, k1);
 }
 
 /* Dormand & Prince (1980) RK5(4)7M coefficients. */
@@ -66,7 +68,7 @@ static const double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -
 static const double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
                     e6 = 22.0 / 525, e7 = -1.0 / 40;
 
-int rr_dopri5_try(const rr_model *m, const rr_model_cache *c, const rr_maneuver *man,
+int rr_dopri5_try(const rr_model *m, const rr_model_cache *c, const rr_steer *sr,
                   const rr_state *st, double h, const double k1[RR_NSTATE], double rtol,
                   double atol, double y_out[RR_NSTATE], double k7_out[RR_NSTATE],
                   double *err_norm) {
@@ -77,7 +79,7 @@ int rr_dopri5_try(const rr_model *m, const rr_model_cache *c, const rr_maneuver 
 #define STAGE(kout, cc, EXPR)                                                                      \
     for (int i = 0; i < RR_NSTATE; i++)                                                            \
         y[i] = s[i] + h * (EXPR);                                                                  \
-    if ((rc = rr_derivs_cached(m, c, y, rr_maneuver_eval(man, t + (cc)*h), kout, NULL)))           \
+    if ((rc = rr_derivs_cached(m, c, y, rr_steer_eval(sr, t + (cc)*h), kout, NULL)))               \
         return rc;
     STAGE(k2, c2, a21 * k1[i])
     STAGE(k3, c3, a31 * k1[i] + a32 * k2[i])
@@ -87,7 +89,7 @@ int rr_dopri5_try(const rr_model *m, const rr_model_cache *c, const rr_maneuver 
 #undef STAGE
     for (int i = 0; i < RR_NSTATE; i++)
         y_out[i] = s[i] + h * (b1 * k1[i] + b3 * k3[i] + b4 * k4[i] + b5 * k5[i] + b6 * k6[i]);
-    if ((rc = rr_derivs_cached(m, c, y_out, rr_maneuver_eval(man, t + h), k7_out, NULL)))
+    if ((rc = rr_derivs_cached(m, c, y_out, rr_steer_eval(sr, t + h), k7_out, NULL)))
         return rc;
     double sum = 0.0;
     for (int i = 0; i < RR_NSTATE; i++) {

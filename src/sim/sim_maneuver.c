@@ -31,7 +31,6 @@ void rr_maneuver_default(rr_maneuver *m, rr_maneuver_kind kind) {
     m->frequency_hz = kind == RR_MAN_SINE_DWELL ? 0.7 : 0.3;
     m->cycles = 3;
     m->direction = 1;
-    m->t_counter = INFINITY;
 }
 
 const char *rr_maneuver_kind_name(rr_maneuver_kind k) {
@@ -52,20 +51,13 @@ const char *rr_maneuver_kind_name(rr_maneuver_kind k) {
     return "?";
 }
 
-void rr_maneuver_reset(rr_maneuver *m) {
-    m->fb_armed = 0;
-    m->t_counter = m->roll_rate_feedback
-                       ? INFINITY
-                       : m->start_s + m->amplitude_rad / m->rate_radps + m->dwell_s;
-}
-
-/* fishhook breakpoints: t[0] start, t[1] at +A, t[2] countersteer start, t[3] at -A, t[4] hold
- * end, t[5] back at 0 */
-static void fishhook_times(const rr_maneuver *m, double t[6]) {
+/* fishhook breakpoints: t[0] start, t[1] at +A, t[2] countersteer start (t_counter for the
+ * feedback variant), t[3] at -A, t[4] hold end, t[5] back at 0 */
+static void fishhook_times(const rr_maneuver *m, double t_counter, double t[6]) {
     double ramp = m->amplitude_rad / m->rate_radps;
     t[0] = m->start_s;
     t[1] = t[0] + ramp;
-    t[2] = m->roll_rate_feedback ? m->t_counter : t[1] + m->dwell_s;
+    t[2] = m->roll_rate_feedback ? t_counter : t[1] + m->dwell_s;
     t[3] = t[2] + 2.0 * ramp;
     t[4] = t[3] + m->hold_s;
     t[5] = t[4] + ramp;
@@ -80,12 +72,12 @@ static int sine_dwell_times(const rr_maneuver *m, double t[4]) {
     return 4;
 }
 
-double rr_maneuver_eval(const rr_maneuver *m, double t) {
+static double eval_at(const rr_maneuver *m, double t_counter, double t) {
     const double A = m->amplitude_rad, d = m->direction >= 0 ? 1.0 : -1.0;
     switch (m->kind) {
     case RR_MAN_FISHHOOK: {
         double k[6];
-        fishhook_times(m, k);
+        fishhook_times(m, t_counter, k);
         double R = m->rate_radps;
         if (t <= k[0])
             return 0.0;
@@ -161,11 +153,11 @@ static double first_after(const double *k, int n, double t) {
     return INFINITY;
 }
 
-double rr_maneuver_next_breakpoint(const rr_maneuver *m, double t) {
+static double next_breakpoint(const rr_maneuver *m, double t_counter, double t) {
     switch (m->kind) {
     case RR_MAN_FISHHOOK: {
         double k[6];
-        fishhook_times(m, k);
+        fishhook_times(m, t_counter, k);
         return first_after(k, 6, t);
     }
     case RR_MAN_SINE: {
@@ -191,21 +183,40 @@ double rr_maneuver_next_breakpoint(const rr_maneuver *m, double t) {
     return INFINITY;
 }
 
-int rr_maneuver_observe(rr_maneuver *m, double t, double roll_rate) {
-    if (m->kind != RR_MAN_FISHHOOK || !m->roll_rate_feedback || isfinite(m->t_counter))
+double rr_maneuver_eval(const rr_maneuver *m, double t) { return eval_at(m, INFINITY, t); }
+
+double rr_maneuver_next_breakpoint(const rr_maneuver *m, double t) {
+    return next_breakpoint(m, INFINITY, t);
+}
+
+void rr_steer_start(rr_steer *s, const rr_maneuver *man) {
+    s->man = man;
+    s->t_counter = INFINITY;
+    s->fb_armed = 0;
+}
+
+double rr_steer_eval(const rr_steer *s, double t) { return eval_at(s->man, s->t_counter, t); }
+
+double rr_steer_next_breakpoint(const rr_steer *s, double t) {
+    return next_breakpoint(s->man, s->t_counter, t);
+}
+
+int rr_steer_observe(rr_steer *s, double t, double roll_rate) {
+    const rr_maneuver *m = s->man;
+    if (m->kind != RR_MAN_FISHHOOK || !m->roll_rate_feedback || isfinite(s->t_counter))
         return 0;
     double t1 = m->start_s + m->amplitude_rad / m->rate_radps;
     if (t < t1 - 1e-12)
         return 0;
     double rate = fabs(roll_rate);
-    if (!m->fb_armed) {
+    if (!s->fb_armed) {
         /* arm once the roll rate has risen above the threshold (the body is rolling) */
         if (rate > m->feedback_roll_rate_radps)
-            m->fb_armed = 1;
+            s->fb_armed = 1;
         return 0;
     }
     if (rate <= m->feedback_roll_rate_radps) {
-        m->t_counter = t;
+        s->t_counter = t;
         return 1;
     }
     return 0;
@@ -215,7 +226,7 @@ double rr_maneuver_end_time(const rr_maneuver *m) {
     switch (m->kind) {
     case RR_MAN_FISHHOOK: {
         double k[6];
-        fishhook_times(m, k);
+        fishhook_times(m, INFINITY, k);
         return k[5];
     }
     case RR_MAN_SINE:

@@ -70,7 +70,8 @@ static void record(rr_traj *traj, const rr_model *m, const rr_model_cache *mc, d
     row[RR_CH_phase] = RR_PHASE_MODEL;
     row[RR_CH_state] = state;
     row[RR_CH_tilt] = 0.0;
-    rr_traj_append(traj, row); /* capacity reserved before the loop */
+    const int st = rr_traj_append(traj, row);
+    RR_ASSERT(st == RR_OK); /* rr_simulate reserved a row for every sample before the loop */
 }
 
 /* the tip-over test at a step end (docs/rollover.md R6): both wheels of one side off the road
@@ -168,44 +169,90 @@ static void continue_tip(rr_traj *traj, const rr_model *m, const rr_sim_opts *o,
             row[RR_CH_lift1 + i] = inner ? 1.0 : 0.0;
             row[RR_CH_fz1 + i] = NAN;
         }
-        rr_traj_append(traj, row);
+        const int st = rr_traj_append(traj, row);
+        RR_ASSERT(st == RR_OK); /* reserved with the model's rows */
         res->t_end = t_out;
     }
 }
 
-static void name_failure(rr_run_result *res, double t, const double s[RR_NSTATE]) {
-    int k = snprintf(res->error, sizeof res->error, "non-finite state at t = %.6f s:", t);
-    for (int i = 0; i < RR_NSTATE && k > 0 && k < (int)sizeof res->error; i++)
-        k += snprintf(res->error + k, sizeof res->error - (size_t)k, " %s=%.6g", state_names[i],
-                      s[i]);
+int rr_run_explain(const rr_run_result *res, char *buf, size_t n) {
+    if (!buf || n == 0)
+        return 0;
+    buf[0] = '\0';
+    switch (res->status) {
+    case RR_OK:
+        return 0;
+    case RR_ENONFINITE: {
+        int k = snprintf(buf, n, "non-finite state at t = %.6f s:", res->t_fail);
+        for (int i = 0; i < RR_NSTATE && k > 0 && k < (int)n; i++)
+            k += snprintf(buf + k, n - (size_t)k, " %s=%.6g", state_names[i], res->s_fail[i]);
+        return k < (int)n ? k : (int)n - 1;
+    }
+    case RR_EINVAL:
+        return snprintf(buf, n, "dt, duration, output_dt and speed must be > 0");
+    case RR_ERANGE:
+        return snprintf(buf, n, "the trajectory metadata is full");
+    default:
+        return snprintf(buf, n, "%s", rr_strerror(res->status));
+    }
+}
+
+/* ends the run with status st, d saying why (rr_run_explain's words) */
+static int fail(rr_run_result *res, int st, rr_diag *d) {
+    char why[512];
+    res->status = st;
+    rr_run_explain(res, why, sizeof why);
+    rr_diag_set(d, NULL, 0, NULL, NULL, NULL, "%s", why);
+    return st;
 }
 
 /* a non-finite state ends the run: named, and the metrics closed at the last finite step */
 static int stop_nonfinite(rr_run_result *res, const rr_model *m, const rr_maneuver *man, int rc,
-                          double t, const double s[RR_NSTATE], double t_last_finite) {
-    name_failure(res, t, s);
+                          double t, const double s[RR_NSTATE], double t_last_finite, rr_diag *d) {
+    res->t_fail = t;
+    memcpy(res->s_fail, s, sizeof res->s_fail);
     res->t_end = res->t_model_end = t_last_finite;
     rr_metrics_finish(&res->metrics, m, man, t_last_finite);
-    return res->status = rc;
+    return fail(res, rc, d);
 }
 
-int rr_simulate(const rr_model *m, rr_maneuver *man, const rr_sim_opts *o, rr_traj *traj,
-                rr_run_result *res, rr_progress_fn progress, void *user) {
+/* the derivative at a step end (outputs for the metrics and the record, and the next step's
+ * first stage) */
+static int step_end(const rr_model *m, const rr_model_cache *mc, const rr_steer *sr,
+                    const rr_state *st, double k1[RR_NSTATE], rr_outputs *out) {
+    return rr_derivs_cached(m, mc, st->s, rr_steer_eval(sr, st->t), k1, out);
+}
+
+int rr_simulate(const rr_model *m, const rr_maneuver *man, const rr_sim_opts *o, rr_traj *traj,
+                rr_run_result *res, rr_progress_fn progress, void *user, rr_diag *d) {
     memset(res, 0, sizeof *res);
-    res->t_rest = NAN;
-    rr_maneuver_reset(man);
+    res->t_rest = res->t_countersteer = res->t_fail = NAN;
+    rr_diag_clear(d);
+    rr_steer sr; /* the run's steering state: man stays as given */
+    rr_steer_start(&sr, man);
     rr_metrics_init(&res->metrics, m, man);
-    if (!(o->dt > 0) || !(o->duration > 0) || !(o->output_dt > 0) || !(m->u0 > 0)) {
-        snprintf(res->error, sizeof res->error, "dt, duration, output_dt and speed must be > 0");
-        return res->status = RR_EINVAL;
+    const char *bad = NULL;
+    double val = 0.0;
+    if (!(o->dt > 0))
+        bad = "dt", val = o->dt;
+    else if (!(o->duration > 0))
+        bad = "duration", val = o->duration;
+    else if (!(o->output_dt > 0))
+        bad = "output_dt", val = o->output_dt;
+    else if (!(m->u0 > 0))
+        bad = "speed", val = m->u0;
+    if (bad) {
+        char found[64];
+        snprintf(found, sizeof found, "%g", val);
+        fail(res, RR_EINVAL, d);
+        rr_diag_set(d, NULL, 0, bad, "a value > 0", found, NULL);
+        return RR_EINVAL;
     }
     const long n_out = (long)floor(o->duration / o->output_dt + 1e-9) + 1;
     if (rr_traj_reserve(traj, traj->nrows + (int)n_out + 1) != RR_OK)
-        return res->status = RR_ENOMEM;
-    if (rr_traj_set_model_meta(traj, m) != RR_OK) {
-        snprintf(res->error, sizeof res->error, "the trajectory metadata is full");
-        return res->status = RR_ERANGE;
-    }
+        return fail(res, RR_ENOMEM, d);
+    if (rr_traj_set_model_meta(traj, m) != RR_OK)
+        return fail(res, RR_ERANGE, d);
 
     rr_model_cache mc; /* the model's constants, once per run */
     rr_model_cache_init(m, &mc);
@@ -213,9 +260,9 @@ int rr_simulate(const rr_model *m, rr_maneuver *man, const rr_sim_opts *o, rr_tr
     rr_state_init_static(m, &st);
     rr_outputs out;
     double k1[RR_NSTATE];
-    int rc = rr_derivs_cached(m, &mc, st.s, rr_maneuver_eval(man, st.t), k1, &out);
+    int rc = step_end(m, &mc, &sr, &st, k1, &out);
     if (rc)
-        return stop_nonfinite(res, m, man, rc, st.t, st.s, st.t);
+        return stop_nonfinite(res, m, man, rc, st.t, st.s, st.t, d);
     res->n_derivs = 1;
     rr_metrics_update(&res->metrics, m, man, st.t, st.s, &out);
     record(traj, m, &mc, st.t, st.s, &out, 0, res->metrics.state);
@@ -231,22 +278,26 @@ int rr_simulate(const rr_model *m, rr_maneuver *man, const rr_sim_opts *o, rr_tr
             /* inputs and step: split at breakpoints inside (t_k, t_k+1] */
             const double t1 = (double)(k + 1) * o->dt;
             while (st.t < t1 - 1e-12) {
-                double bp = rr_maneuver_next_breakpoint(man, st.t);
+                double bp = rr_steer_next_breakpoint(&sr, st.t);
                 double tn = bp < t1 - 1e-12 ? bp : t1;
                 rr_state prev = st;
-                if ((rc = rr_rk4_step_k1(m, &mc, man, &st, tn - st.t, k1)))
-                    return stop_nonfinite(res, m, man, rc, prev.t, prev.s, prev.t);
+                if ((rc = rr_rk4_step_k1(m, &mc, &sr, &st, tn - st.t, k1)))
+                    return stop_nonfinite(res, m, man, rc, prev.t, prev.s, prev.t, d);
                 st.t = tn;
                 res->n_steps++;
-                rc = rr_derivs_cached(m, &mc, st.s, rr_maneuver_eval(man, st.t), k1, &out);
+                rc = step_end(m, &mc, &sr, &st, k1, &out);
                 res->n_derivs += 4;
                 if (rc)
-                    return stop_nonfinite(res, m, man, rc, st.t, st.s, prev.t);
+                    return stop_nonfinite(res, m, man, rc, st.t, st.s, prev.t, d);
             }
             /* metrics, feedback, validity, record */
             rr_metrics_update(&res->metrics, m, man, st.t, st.s, &out);
-            if (rr_maneuver_observe(man, st.t, st.s[RR_S_P]))
-                rc = rr_derivs_cached(m, &mc, st.s, rr_maneuver_eval(man, st.t), k1, &out);
+            if (rr_steer_observe(&sr, st.t, st.s[RR_S_P])) {
+                /* the countersteer starts here: the next step's first stage sees it */
+                res->t_countersteer = st.t;
+                if ((rc = step_end(m, &mc, &sr, &st, k1, &out)))
+                    return stop_nonfinite(res, m, man, rc, st.t, st.s, st.t, d);
+            }
             int spun = !isnan(res->metrics.t_spinout);
             if ((rolled = tipped_over(m, st.s, &out, &tip)))
                 rr_metrics_rolled_over(&res->metrics, st.t, &tip, &out);
@@ -268,7 +319,7 @@ int rr_simulate(const rr_model *m, rr_maneuver *man, const rr_sim_opts *o, rr_tr
         double y[RR_NSTATE], k7[RR_NSTATE], err;
         while (next_out < n_out) {
             const double t_out = (double)next_out * o->output_dt;
-            double bp = rr_maneuver_next_breakpoint(man, st.t);
+            double bp = rr_steer_next_breakpoint(&sr, st.t);
             double limit = bp < t_out ? bp : t_out;
             if (h > hmax)
                 h = hmax;
@@ -278,17 +329,21 @@ int rr_simulate(const rr_model *m, rr_maneuver *man, const rr_sim_opts *o, rr_tr
                 hh = limit - st.t;
                 hits = 1;
             }
-            rc = rr_dopri5_try(m, &mc, man, &st, hh, k1, o->rtol, o->atol, y, k7, &err);
+            rc = rr_dopri5_try(m, &mc, &sr, &st, hh, k1, o->rtol, o->atol, y, k7, &err);
             res->n_derivs += 6;
             if (rc == RR_OK && err <= 1.0) {
+                const double t_prev = st.t;
                 memcpy(st.s, y, sizeof y);
                 st.t = hits ? limit : st.t + hh;
-                memcpy(k1, k7, sizeof k7);
                 res->n_steps++;
-                rr_derivs_cached(m, &mc, st.s, rr_maneuver_eval(man, st.t), k1, &out);
+                if ((rc = step_end(m, &mc, &sr, &st, k1, &out)))
+                    return stop_nonfinite(res, m, man, rc, st.t, st.s, t_prev, d);
                 rr_metrics_update(&res->metrics, m, man, st.t, st.s, &out);
-                if (rr_maneuver_observe(man, st.t, st.s[RR_S_P]))
-                    rr_derivs_cached(m, &mc, st.s, rr_maneuver_eval(man, st.t), k1, &out);
+                if (rr_steer_observe(&sr, st.t, st.s[RR_S_P])) {
+                    res->t_countersteer = st.t;
+                    if ((rc = step_end(m, &mc, &sr, &st, k1, &out)))
+                        return stop_nonfinite(res, m, man, rc, st.t, st.s, st.t, d);
+                }
                 int spun = !isnan(res->metrics.t_spinout);
                 if ((rolled = tipped_over(m, st.s, &out, &tip)))
                     rr_metrics_rolled_over(&res->metrics, st.t, &tip, &out);
@@ -311,7 +366,7 @@ int rr_simulate(const rr_model *m, rr_maneuver *man, const rr_sim_opts *o, rr_tr
                     h = 0.25 * hh;
                 }
                 if (h < 1e-10)
-                    return stop_nonfinite(res, m, man, RR_ENONFINITE, st.t, st.s, st.t);
+                    return stop_nonfinite(res, m, man, RR_ENONFINITE, st.t, st.s, st.t, d);
             }
             if (progress && st.t - last_progress >= 0.01 * o->duration) {
                 progress(user, st.t, o->duration);

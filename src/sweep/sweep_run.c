@@ -328,8 +328,9 @@ static int simulate_into(run_ctx *rc, wstate *w, const rr_sweep_case *cs, const 
         return st;
     if (keep_traj && (st = rr_scene_traj_meta(w->sc[0], &w->traj[0])) != RR_OK)
         return st;
-    rr_maneuver man = w->sc[0]->maneuver; /* runtime state is per run */
-    st = rr_simulate(&w->sc[0]->model, &man, &w->sc[0]->sim, &w->traj[0], w->res[0], NULL, NULL);
+    rr_diag sd; /* a non-finite state or a rejected setting is in the run's result */
+    st = rr_simulate(&w->sc[0]->model, &w->sc[0]->maneuver, &w->sc[0]->sim, &w->traj[0], w->res[0],
+                     NULL, NULL, &sd);
     if (st == RR_ENOMEM) {
         rr_diag_set(d, NULL, 0, NULL, NULL, NULL, "out of memory in case %d", cs->index);
         return st;
