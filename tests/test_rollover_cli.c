@@ -5,7 +5,8 @@
  *     whose roof is magenta and sides cyan (the shipped body's placement rule scales it to the
  *     vehicle's body_width x body_height): before the tip-over the camera sees the roof, at rest
  *     it sees a side, which needs a roll above 80 deg (side / (side + roof) > 0.85 for this box:
- *     tan(phi) > 5.67 * 1.82 / 1.64, phi > 81 deg); frames.csv says rolled_over / rest.
+ *     tan(phi) > 5.67 * 1.82 / 1.64, phi > 81 deg); frames.csv says rolled_over / rest;
+ *   - the continuation left out of compare and of figure errors, and shaded in figures.
  * argv[1] is the rollreplay executable. */
 #include <math.h>
 #include <stdio.h>
@@ -217,6 +218,52 @@ static void test_tip_on_its_side(void) {
     free(csv);
 }
 
+/* the continuation is left out of comparisons and shaded in figures: the tip run of
+ * test_tip_on_its_side against the stop run of the same scene compares equal, naming the
+ * continuation's start; its figure carries the shading note, its maximum error covers the model
+ * only (0 %), and an ad-hoc figure's REPORT.md says so */
+static void test_continuation_excluded(void) {
+    char cmd[8192], p[1200];
+    snprintf(cmd, sizeof cmd, "'%s' simulate '%s' -o '%s/stop' --force > /dev/null 2>&1", exe,
+             rr_test_src("scenes/rollover_suv.yaml"), dir);
+    RR_CHECK(sh(cmd) == 0);
+    snprintf(cmd, sizeof cmd, "'%s' compare '%s/stop' '%s/suv' -o '%s/cmp' > '%s/cmp.out' 2>&1",
+             exe, dir, dir, dir, dir);
+    RR_CHECK_MSG(sh(cmd) == 0, "a tip run compared with its stop run differs");
+    snprintf(p, sizeof p, "%s/cmp.out", dir);
+    char *out = slurp(p);
+    RR_CHECK(out && strstr(out, "not compared: the roll-plane continuation (not the 9-DOF model), "
+                                "B from 3.125 s") != NULL);
+    RR_CHECK(out && strstr(out, "frames: none on either side (trajectories only)") != NULL);
+    free(out);
+    snprintf(p, sizeof p, "%s/cmp/report.json", dir);
+    char *js = slurp(p);
+    RR_CHECK(js && strstr(js, "\"t_continuation_b\": 3.125") != NULL);
+    free(js);
+    /* the same two trajectories as files */
+    snprintf(cmd, sizeof cmd,
+             "'%s' compare '%s/suv/trajectory.csv' '%s/stop/trajectory.csv' > /dev/null 2>&1", exe,
+             dir, dir);
+    RR_CHECK(sh(cmd) == 0);
+    /* figures: shading note in the SVG text, maximum error over the model only */
+    snprintf(cmd, sizeof cmd,
+             "'%s' figures '%s/suv' '%s/stop' -o '%s/fig' -f svg --svg-text -c phi --compare "
+             "--report REPORT.md --labels tip,stop > /dev/null 2>&1",
+             exe, dir, dir, dir);
+    RR_CHECK(sh(cmd) == 0);
+    snprintf(p, sizeof p, "%s/fig/phi.svg", dir);
+    char *svg = slurp(p);
+    RR_CHECK(svg && strstr(svg, "after the tip-over (tip 3.12 s): roll-plane") != NULL);
+    free(svg);
+    snprintf(p, sizeof p, "%s/fig/REPORT.md", dir);
+    char *rep = slurp(p);
+    RR_CHECK(rep && strstr(rep, "over 0\xe2\x80\x93"
+                                "3.12 s: +0.00 %") != NULL);
+    RR_CHECK(rep &&
+             strstr(rep, "roll-plane continuation after a tip-over is not the model") != NULL);
+    free(rep);
+}
+
 int main(int argc, char **argv) {
     if (argc < 2) {
         fprintf(stderr, "usage: test_rollover_cli ROLLREPLAY\n");
@@ -230,5 +277,6 @@ int main(int argc, char **argv) {
     RR_CHECK(system(cmd) == 0);
     RR_RUN(test_default_scene_words);
     RR_RUN(test_tip_on_its_side);
+    RR_RUN(test_continuation_excluded);
     return RR_TEST_RESULT();
 }

@@ -222,6 +222,10 @@ typedef struct rr_traj_channel_diff {
 
 typedef struct rr_traj_diff {
     int rows_a, rows_b;
+    /* rows of the model compared: the roll-plane continuation (phase channel, model.after_rollover:
+     * tip) is left out; t_cont_a/b is its first time, NAN when a run has none */
+    int model_rows_a, model_rows_b;
+    double t_cont_a, t_cont_b;
     double t0, t1; /* common time span compared */
     double t_end_a, t_end_b;
     int resampled;    /* 1 when B was interpolated at A's times (different time grids) */
@@ -232,9 +236,10 @@ typedef struct rr_traj_diff {
     rr_traj_channel_diff ch[RR_TRAJ_NCH];
 } rr_traj_diff;
 
-/* Compares two trajectories channel by channel over their common time span. Both need the t
- * channel and at least one row (else RR_EINVAL). Returns RR_OK or RR_EINVAL / RR_ENOMEM; out is
- * zeroed on failure. Nullable: d. */
+/* Compares two trajectories channel by channel over their common time span, model rows only
+ * (rr_traj_model_rows: the roll-plane continuation is not the model and is not compared). Both need
+ * the t channel and at least one row (else RR_EINVAL). Returns RR_OK or RR_EINVAL / RR_ENOMEM; out
+ * is zeroed on failure. Nullable: d. */
 int rr_traj_compare(const rr_traj *a, const rr_traj *b, const rr_traj_compare_opts *opts,
                     rr_traj_diff *out, rr_diag *d);
 

@@ -245,8 +245,9 @@ typedef struct rr_plot_run {
     char traj_path[1024], summary_path[1024];
     int loaded, has_summary;
     rr_traj traj;
-    double t_spinout;  /* NAN if none (summary t_spinout_s, else first spun = 1) */
-    double rcf_static; /* summary metrics.rcf_static, else NAN */
+    double t_spinout;      /* NAN if none (summary t_spinout_s, else first spun = 1) */
+    double t_continuation; /* first row of the roll-plane continuation (phase), NAN if none */
+    double rcf_static;     /* summary metrics.rcf_static, else NAN */
     int n_cycles;
     rr_cycle_stats cycles[RR_MAX_CYCLES];
     int cycles_source; /* 0 none, 1 summary.json, 2 recomputed from the trajectory */

@@ -354,6 +354,8 @@ typedef struct rr_replay_slurm {
     const char *video;             /* nullable: the video the assemble job makes */
     const char *const *video_args; /* nullable: --crf N, --codec C ... for it */
     int n_video_args;
+    const char *partition;  /* nullable: #SBATCH --partition of both jobs */
+    const char *time_limit; /* nullable: #SBATCH --time of each task / the assemble job */
 } rr_replay_slurm;
 
 typedef struct rr_replay_slurm_result {

@@ -209,6 +209,12 @@ const char *rr_traj_meta_get(const rr_traj *tr, const char *key);
  * requires the t channel and nrows >= 1). */
 int rr_traj_last_row(const rr_traj *tr, double t);
 
+/* Number of leading rows that belong to the 9-DOF (or 3-DOF) model: all rows, unless the phase
+ * channel is present and some row is in the roll-plane continuation (phase >= 0.5, written by
+ * model.after_rollover: tip; docs/rollover.md). Metrics, comparisons and figure errors use only
+ * these rows; figures shade the rest. 0 for an empty trajectory. */
+int rr_traj_model_rows(const rr_traj *tr);
+
 /* Samples every present channel at time t (linear interpolation, flags held from the earlier
  * sample; t clamped to the first/last row). Absent channels get NAN. Requires nrows >= 1 and the
  * t channel. */

@@ -58,6 +58,10 @@ static int is_file(const char *p) {
 }
 
 /* run directory: trajectory.csv inside; its frames are in frames/ or beside it */
+static int ends_with_csv(const char *p) {
+    size_t l = strlen(p);
+    return l > 4 && !strcmp(p + l - 4, ".csv");
+}
 static int run_traj(const char *dir, char *out, size_t n) {
     snprintf(out, n, "%s/trajectory.csv", dir);
     return is_file(out);
@@ -184,6 +188,14 @@ static void print_traj(const rr_traj_diff *t, int quiet, int verbose) {
     printf("trajectory: %s (%d channels compared, %d out of tolerance%s)\n",
            t->differs ? "changed" : "within tolerance", t->n_compared, t->n_over,
            t->resampled ? "; B interpolated at A's times" : "");
+    if (isfinite(t->t_cont_a) || isfinite(t->t_cont_b)) {
+        printf("  not compared: the roll-plane continuation (not the 9-DOF model)");
+        if (isfinite(t->t_cont_a))
+            printf(", A from %.6g s (%d rows)", t->t_cont_a, t->rows_a - t->model_rows_a);
+        if (isfinite(t->t_cont_b))
+            printf(", B from %.6g s (%d rows)", t->t_cont_b, t->rows_b - t->model_rows_b);
+        printf("\n");
+    }
 }
 
 /* copies B's frames that differ or are new over A's; lists each. Returns 0 or 2. */
@@ -340,9 +352,21 @@ int cmd_compare(int argc, char **argv) {
     }
 
     /* what are A and B? B decides; a missing A is allowed only with --update */
-    int kind, a_missing = !is_file(pa) && !is_dir(pa);
+    int kind, a_missing = !is_file(pa) && !is_dir(pa), traj_only = 0;
     char ta[4200], tb[4200], fa[4200], fb[4200];
-    if (is_file(pb))
+    if (is_file(pb) && (ends_with_csv(pb) || ends_with_csv(pa))) {
+        /* two trajectory files: the physics only */
+        kind = RR_COMPARE_RUNS;
+        traj_only = 1;
+        snprintf(ta, sizeof ta, "%s", pa);
+        snprintf(tb, sizeof tb, "%s", pb);
+        if (!a_missing && !is_file(pa)) {
+            fprintf(stderr, "rollreplay: compare: %s is a trajectory file, %s is not a file\n", pb,
+                    pa);
+            rr_image_free(&mask);
+            return 2;
+        }
+    } else if (is_file(pb))
         kind = RR_COMPARE_IMAGES;
     else if (is_dir(pb))
         kind = run_traj(pb, tb, sizeof tb) ? RR_COMPARE_RUNS : RR_COMPARE_FRAMES;
@@ -359,7 +383,7 @@ int cmd_compare(int argc, char **argv) {
         rr_image_free(&mask);
         return 2;
     }
-    if (!a_missing && (kind == RR_COMPARE_IMAGES) != is_file(pa)) {
+    if (!a_missing && !traj_only && (kind == RR_COMPARE_IMAGES) != is_file(pa)) {
         fprintf(stderr,
                 "rollreplay: compare: %s and %s are not of the same kind (file vs "
                 "directory)\n",
@@ -394,7 +418,12 @@ int cmd_compare(int argc, char **argv) {
     int st = RR_OK, status = 2;
     snprintf(fa, sizeof fa, "%s", pa);
     snprintf(fb, sizeof fb, "%s", pb);
-    if (kind == RR_COMPARE_RUNS && (a_missing || !run_traj(pa, ta, sizeof ta))) {
+    if (traj_only && a_missing) {
+        fprintf(stderr, "rollreplay: compare: %s: no such file (--update applies to frames)\n", pa);
+        rr_image_free(&mask);
+        return 2;
+    }
+    if (kind == RR_COMPARE_RUNS && !traj_only && (a_missing || !run_traj(pa, ta, sizeof ta))) {
         /* reference frames (e.g. a golden set) against a run: compare the run's frames */
         kind = RR_COMPARE_FRAMES;
         run_frames(pb, fb, sizeof fb);
@@ -425,8 +454,12 @@ int cmd_compare(int argc, char **argv) {
             return 2;
         }
         tdp = &tdiff;
-        run_frames(pa, fa, sizeof fa);
-        run_frames(pb, fb, sizeof fb);
+        if (!traj_only) {
+            run_frames(pa, fa, sizeof fa);
+            run_frames(pb, fb, sizeof fb);
+            /* two run directories, neither with frames: the physics only */
+            traj_only = !strcmp(fa, pa) && !strcmp(fb, pb);
+        }
     } else if (kind == RR_COMPARE_FRAMES) {
         /* a render directory (frames.json, frames/): its frames */
         if (!a_missing)
@@ -440,7 +473,7 @@ int cmd_compare(int argc, char **argv) {
         return 2;
     }
     dd = diffdir ? tmpdir : NULL;
-    if ((kind == RR_COMPARE_FRAMES || kind == RR_COMPARE_RUNS) && !a_missing) {
+    if ((kind == RR_COMPARE_FRAMES || kind == RR_COMPARE_RUNS) && !a_missing && !traj_only) {
         /* what each render was: same settings pair index by index, others are refused unless
          * asked for, then paired by trajectory time */
         if ((st = rr_frames_info_load(fa, &ia, &d)) || (st = rr_frames_info_load(fb, &ib, &d))) {
@@ -466,7 +499,9 @@ int cmd_compare(int argc, char **argv) {
             by_time = 1;
         }
     }
-    if (kind == RR_COMPARE_IMAGES) {
+    if (traj_only) {
+        /* no frames on either side: nothing to pair */
+    } else if (kind == RR_COMPARE_IMAGES) {
         st = rr_compare_png_files(fa, fb, &o, dd, &fs, &d);
     } else if (a_missing) {
         /* --update into a missing reference set: everything in B is new */
@@ -529,7 +564,8 @@ int cmd_compare(int argc, char **argv) {
         goto out;
     }
     /* nothing compared is an error, never "within tolerance" */
-    if (kind != RR_COMPARE_IMAGES && !a_missing && fs.n_same + fs.n_different + fs.n_error == 0) {
+    if (kind != RR_COMPARE_IMAGES && !a_missing && !traj_only &&
+        fs.n_same + fs.n_different + fs.n_error == 0) {
         if (by_time)
             fprintf(stderr,
                     "rollreplay: compare: no frame of A (%d in %s) shows a trajectory time that a "
@@ -556,6 +592,9 @@ int cmd_compare(int argc, char **argv) {
             fprintf(stderr, "rollreplay: compare: %s\n", fs.frames[0].error_msg);
         else if (!quiet)
             print_stats_line(&fs.frames[0]);
+    } else if (traj_only) {
+        if (!quiet)
+            printf("frames: none on either side (trajectories only)\n");
     } else {
         print_frames(&fs, quiet);
         if (by_time && !quiet)
@@ -563,9 +602,10 @@ int cmd_compare(int argc, char **argv) {
                    "show a time the other render has no frame at\n",
                    why, npairs, ka - npairs, kb - npairs);
     }
-    const char *verdict = rr_compare_verdict(kind, tdp, &fs, status);
+    const rr_frameset_diff *fsp = traj_only ? NULL : &fs;
+    const char *verdict = rr_compare_verdict(kind, tdp, fsp, status);
     if (diffdir) {
-        rr_compare_report r = {kind, pa, pb, &o, tdp, &fs, status, verdict};
+        rr_compare_report r = {kind, pa, pb, &o, tdp, fsp, status, verdict};
         rr_diag_clear(&d);
         st = rr_compare_report_write(dd, &r, &d);
         if (st == RR_OK)

@@ -36,7 +36,8 @@ typedef struct render_args {
     int argc; /* the command line, for the resume hint */
     char **argv;
     int is_run;
-    int slurm, submit; /* --slurm N, --submit */
+    int slurm, submit;                  /* --slurm N, --submit */
+    const char *partition, *time_limit; /* --partition P, --time-limit T (with --slurm) */
 } render_args;
 
 static void usage_options(FILE *f) {
@@ -85,6 +86,8 @@ static void usage_options(FILE *f) {
             "  --slurm N           write a Slurm job array of N shards and a dependent assemble\n"
             "                      job (frames --check, the video) into DIR/slurm/\n"
             "  --submit            with --slurm: submit them (sbatch)\n"
+            "  --partition P       with --slurm: the Slurm partition of both jobs\n"
+            "  --time-limit T      with --slurm: each job's Slurm time limit (e.g. 00:30:00)\n"
             "  --quiet             no progress lines\n"
             "Ctrl-C (SIGINT) or SIGTERM finishes the frame being written, stops ffmpeg,\n"
             "removes temporary files and exits 130 / 143; --resume continues from there.\n");
@@ -321,6 +324,12 @@ static int parse_args(int argc, char **argv, int is_run, render_args *a) {
                 return rr_cli_bad_value(NULL, o, v, "a number of shards 1..10000");
         } else if (!strcmp(o, "--submit")) {
             a->submit = 1;
+        } else if (!strcmp(o, "--partition")) {
+            NEED_VALUE();
+            a->partition = v;
+        } else if (!strcmp(o, "--time-limit")) {
+            NEED_VALUE();
+            a->time_limit = v;
         } else if (!strcmp(o, "--frames")) {
             NEED_VALUE();
             long fa, fb;
@@ -364,6 +373,9 @@ static int parse_args(int argc, char **argv, int is_run, render_args *a) {
                                 "the other redraws them)");
     if (a->submit && !a->slurm)
         return rr_cli_bad_value(NULL, "--submit", "", "--slurm N as well");
+    if ((a->partition || a->time_limit) && !a->slurm)
+        return rr_cli_bad_value(NULL, a->partition ? "--partition" : "--time-limit", "",
+                                "--slurm N as well");
     if (a->slurm && (ro->shard_count || ro->frame_first >= 0))
         return rr_cli_bad_value(NULL, "--slurm", "", "no --shard or --frames with it");
     a->argc = argc;
@@ -448,7 +460,8 @@ static int write_slurm(const render_args *a, const char *outdir) {
     av[n++] = a->is_run ? "run" : "render";
     for (int i = 1; i < a->argc; i++) {
         const char *w = a->argv[i];
-        if (!strcmp(w, "--slurm") || !strcmp(w, "--video")) {
+        if (!strcmp(w, "--slurm") || !strcmp(w, "--video") || !strcmp(w, "--partition") ||
+            !strcmp(w, "--time-limit")) {
             i++;
             continue;
         }
@@ -467,7 +480,7 @@ static int write_slurm(const render_args *a, const char *outdir) {
         av[n++] = "-o";
         av[n++] = outdir;
     }
-    rr_replay_slurm sl = {outdir, a->slurm, av, n, a->o.video, va, nv};
+    rr_replay_slurm sl = {outdir, a->slurm, av, n, a->o.video, va, nv, a->partition, a->time_limit};
     rr_replay_slurm_result res;
     rr_diag d;
     rr_diag_clear(&d);

@@ -225,6 +225,16 @@ int rr_traj_angles_deg(const rr_traj *tr) {
     return strcmp(rr_traj_meta_get_str(tr, RR_META_angles), "rad") != 0;
 }
 
+int rr_traj_model_rows(const rr_traj *tr) {
+    if (!tr->present[RR_CH_phase] || !tr->col[RR_CH_phase])
+        return tr->nrows;
+    const double *ph = tr->col[RR_CH_phase];
+    for (int i = 0; i < tr->nrows; i++)
+        if (ph[i] >= 0.5)
+            return i;
+    return tr->nrows;
+}
+
 int rr_traj_last_row(const rr_traj *tr, double t) {
     const double *ts = tr->col[RR_CH_t];
     int lo = 0, hi = tr->nrows - 1;

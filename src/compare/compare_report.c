@@ -97,6 +97,10 @@ static json_object *json_traj(const rr_traj_diff *t) {
     add(o, "rows_b", json_object_new_int(t->rows_b));
     add(o, "t_end_a", jnum(t->t_end_a));
     add(o, "t_end_b", jnum(t->t_end_b));
+    add(o, "model_rows_a", json_object_new_int(t->model_rows_a));
+    add(o, "model_rows_b", json_object_new_int(t->model_rows_b));
+    add(o, "t_continuation_a", jnum(t->t_cont_a));
+    add(o, "t_continuation_b", jnum(t->t_cont_b));
     add(o, "t0", jnum(t->t0));
     add(o, "t1", jnum(t->t1));
     add(o, "resampled", json_object_new_boolean(t->resampled));
@@ -298,6 +302,14 @@ static int write_html_cb(FILE *f, void *user) {
         fprintf(f, " s%s%s; %d channels compared, %d out of tolerance.</p>\n",
                 t->resampled ? ", B interpolated at A's times" : "",
                 t->span_differs ? ", <b>end times differ</b>" : "", t->n_compared, t->n_over);
+        if (isfinite(t->t_cont_a) || isfinite(t->t_cont_b)) {
+            fputs("<p>Not compared: the roll-plane continuation (not the 9-DOF model)", f);
+            if (isfinite(t->t_cont_a))
+                fprintf(f, ", A from %.6g s", t->t_cont_a);
+            if (isfinite(t->t_cont_b))
+                fprintf(f, ", B from %.6g s", t->t_cont_b);
+            fputs(".</p>\n", f);
+        }
         fputs("<table><tr><th class=\"l\">channel</th><th>max |A&minus;B|</th><th>at t (s)</th>"
               "<th>peak |B|</th><th>relative</th><th>limit</th><th class=\"l\">state</th></tr>\n",
               f);

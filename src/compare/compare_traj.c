@@ -66,10 +66,10 @@ int rr_traj_tol_parse(rr_traj_compare_opts *o, const char *spec, rr_diag *d) {
     return RR_OK;
 }
 
-static int same_grid(const rr_traj *a, const rr_traj *b, double t_tol) {
-    if (a->nrows != b->nrows)
+static int same_grid(const rr_traj *a, int na, const rr_traj *b, int nb, double t_tol) {
+    if (na != nb)
         return 0;
-    for (int i = 0; i < a->nrows; i++)
+    for (int i = 0; i < na; i++)
         if (!(fabs(a->col[RR_CH_t][i] - b->col[RR_CH_t][i]) <= t_tol))
             return 0;
     return 1;
@@ -86,15 +86,27 @@ int rr_traj_compare(const rr_traj *a, const rr_traj *b, const rr_traj_compare_op
         return RR_EINVAL;
     }
     const double *ta = a->col[RR_CH_t], *tb = b->col[RR_CH_t];
+    const int na = rr_traj_model_rows(a), nb = rr_traj_model_rows(b);
     out->rows_a = a->nrows;
     out->rows_b = b->nrows;
-    out->t_end_a = ta[a->nrows - 1];
-    out->t_end_b = tb[b->nrows - 1];
+    out->model_rows_a = na;
+    out->model_rows_b = nb;
+    out->t_cont_a = na < a->nrows ? ta[na] : NAN;
+    out->t_cont_b = nb < b->nrows ? tb[nb] : NAN;
+    if (na < 1 || nb < 1) {
+        rr_diag_set(d, NULL, 0, "phase", "rows of the model before the roll-plane continuation",
+                    na < 1 ? "A without" : "B without", NULL);
+        memset(out, 0, sizeof *out);
+        out->worst = -1;
+        return RR_EINVAL;
+    }
+    out->t_end_a = ta[na - 1];
+    out->t_end_b = tb[nb - 1];
     out->t0 = ta[0] > tb[0] ? ta[0] : tb[0];
     out->t1 = out->t_end_a < out->t_end_b ? out->t_end_a : out->t_end_b;
     out->span_differs =
         !(fabs(out->t_end_a - out->t_end_b) <= o->t_tol) || !(fabs(ta[0] - tb[0]) <= o->t_tol);
-    int grid = same_grid(a, b, o->t_tol);
+    int grid = same_grid(a, na, b, nb, o->t_tol);
     out->resampled = !grid;
 
     for (int c = 0; c < RR_TRAJ_NCH; c++) {
@@ -112,7 +124,7 @@ int rr_traj_compare(const rr_traj *a, const rr_traj *b, const rr_traj_compare_op
         } else
             continue;
         out->n_compared++;
-        for (int i = 0; i < b->nrows; i++)
+        for (int i = 0; i < nb; i++)
             if (fabs(b->col[c][i]) > cd->peak_b)
                 cd->peak_b = fabs(b->col[c][i]);
     }
@@ -125,7 +137,7 @@ int rr_traj_compare(const rr_traj *a, const rr_traj *b, const rr_traj_compare_op
             return RR_ENOMEM;
         }
     }
-    for (int i = 0; i < a->nrows; i++) {
+    for (int i = 0; i < na; i++) {
         double t = ta[i];
         int j = i;
         if (!grid) {

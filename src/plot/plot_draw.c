@@ -1048,6 +1048,7 @@ static void draw_panel(cairo_t *cr, const rr_plot_figure *f, const rr_plot_layou
      * bottom of the plot area: never clipped */
     box avoid[RR_PLOT_MAX_SPANS + 1];
     int n_avoid = 0;
+    double ybot = y0 + h - 4; /* baseline of the next note's last line; notes stack upwards */
     set_font(cr, ts->small, 0);
     set_role(cr, RR_TEXT_SPAN, i);
     for (int k = 0; k < p->n_spans; k++) {
@@ -1075,7 +1076,6 @@ static void draw_panel(cairo_t *cr, const rr_plot_figure *f, const rr_plot_layou
         cairo_font_extents_t fe;
         cairo_font_extents(cr, &fe);
         const double cap = fe.ascent * 0.78;
-        const double ybot = y0 + h - 4; /* baseline of the last line */
         box bb = {tx - 2, ybot - cap - 2 - (nl - 1) * lh, tx + lw + 2, ybot + 3};
         cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
         cairo_rectangle(cr, bb.x0, bb.y0, bb.x1 - bb.x0, bb.y1 - bb.y0);
@@ -1085,6 +1085,7 @@ static void draw_panel(cairo_t *cr, const rr_plot_figure *f, const rr_plot_layou
             text_at(cr, tx, ybot - (nl - 1 - l) * lh, 0, 1, lines[l]);
         if (n_avoid < RR_PLOT_MAX_SPANS)
             avoid[n_avoid++] = bb;
+        ybot = bb.y0 - 3 - (fe.descent > 0 ? fe.descent : 0);
     }
 
     /* frame and ticks */

@@ -273,11 +273,13 @@ static int write_report(FILE *f, void *user) {
     for (int k = 0; k < s->n_figs; k++)
         any_cmp |= s->fig[k].compare;
     if (any_cmp) {
-        fprintf(f,
-                "\n## Maximum error (figures with a comparison)\n\n%s. Runs past a spin-out "
-                "are compared up to it.\n\n| figure | channel | a vs b | paper | peak (ours) | "
-                "pointwise (ours) | compared until (s) |\n|---|---|---|---|---|---|---|\n",
-                RR_PLOT_MAX_ERROR_DEF);
+        fprintf(
+            f,
+            "\n## Maximum error (figures with a comparison)\n\n%s. Runs past a spin-out "
+            "are compared up to it; the roll-plane continuation after a tip-over is not "
+            "the model and is not compared.\n\n| figure | channel | a vs b | paper | peak (ours) | "
+            "pointwise (ours) | compared until (s) |\n|---|---|---|---|---|---|---|\n",
+            RR_PLOT_MAX_ERROR_DEF);
         for (int k = 0; k < s->n_figs; k++) {
             const rr_plot_fig_spec *fs = &s->fig[k];
             if (!fs->compare)

@@ -92,7 +92,7 @@ int rr_plot_set_add_run(rr_plot_set *s, const char *id, const char *path, const 
     snprintf(r->id, sizeof r->id, "%s", id);
     snprintf(r->path, sizeof r->path, "%s", path);
     snprintf(r->label, sizeof r->label, "%s", label ? label : id);
-    r->t_spinout = r->rcf_static = NAN;
+    r->t_spinout = r->rcf_static = r->t_continuation = NAN;
     if (ends_with(path, ".csv")) {
         snprintf(r->traj_path, sizeof r->traj_path, "%s", path);
         const char *slash = strrchr(path, '/');
@@ -209,7 +209,8 @@ int rr_plot_cycles_from_traj(const rr_traj *tr, double t_spinout, rr_cycle_stats
     const double *cg = tr->present[RR_CH_cgrise] ? tr->col[RR_CH_cgrise] : NULL;
     const double *phi = tr->present[RR_CH_phi] ? tr->col[RR_CH_phi] : NULL;
     const double *phidd = tr->present[RR_CH_phidd] ? tr->col[RR_CH_phidd] : NULL;
-    for (int i = 0; i < tr->nrows; i++)
+    const int n_model = rr_traj_model_rows(tr); /* the continuation is not the model */
+    for (int i = 0; i < n_model; i++)
         rr_cycles_feed(&acc, all, t[i], rcf ? rcf[i] : NAN, ay ? ay[i] : NAN, cg ? cg[i] : NAN,
                        phi ? phi[i] : NAN, phidd ? phidd[i] : NAN);
     rr_cycles_finish(&acc, all, t_spinout);
@@ -320,6 +321,11 @@ int rr_plot_set_load_runs(rr_plot_set *s, rr_diag *d) {
                     break;
                 }
         }
+        {
+            int nm = rr_traj_model_rows(&r->traj);
+            if (nm < r->traj.nrows)
+                r->t_continuation = r->traj.col[RR_CH_t][nm];
+        }
         if (isnan(r->rcf_static))
             rr_traj_meta_get_num(&r->traj, RR_META_rcf_static, &r->rcf_static);
         const char *man = rr_traj_meta_get_str(&r->traj, RR_META_maneuver);
@@ -395,7 +401,11 @@ int rr_plot_max_error(const rr_traj *a, const rr_traj *b, int ch, double t_end, 
     if (a->nrows < 1 || b->nrows < 1)
         return RR_ERANGE;
     const double *ta = a->col[RR_CH_t], *tb = b->col[RR_CH_t];
-    double t_last = fmin(ta[a->nrows - 1], tb[b->nrows - 1]);
+    /* model rows only: the roll-plane continuation is not compared (docs/rollover.md) */
+    const int nma = rr_traj_model_rows(a), nmb = rr_traj_model_rows(b);
+    if (nma < 1 || nmb < 1)
+        return RR_ERANGE;
+    double t_last = fmin(ta[nma - 1], tb[nmb - 1]);
     double tc = isfinite(t_end) ? fmin(t_end, t_last) : t_last;
     double ma = 0, mb = 0, md = 0;
     int hint = 0, na = 0;
@@ -577,6 +587,37 @@ static void add_spinout_spans(const rr_plot_set *s, const rr_plot_panel_spec *ps
                  "after spin-out (first at %.2f s): not physical", x0);
 }
 
+/* one shaded span from the earliest start of a roll-plane continuation among the panel's runs
+ * (model.after_rollover: tip): it is drawn for the picture, it is not the 9-DOF model */
+static void add_continuation_span(const rr_plot_set *s, const rr_plot_panel_spec *ps,
+                                  rr_plot_panel *p) {
+    double x0 = INFINITY;
+    char note[200] = "";
+    size_t k = 0;
+    for (int r = 0; r < ps->n_runs; r++) {
+        const rr_plot_run *run = &s->run[ps->run[r]];
+        double x = run->t_continuation;
+        if (!isfinite(x))
+            continue;
+        x0 = fmin(x0, x);
+        if (k < sizeof note) {
+            int w =
+                snprintf(note + k, sizeof note - k, "%s%s %.2f s", k ? ", " : "", run->label, x);
+            if (w > 0)
+                k += (size_t)w;
+        }
+    }
+    if (!isfinite(x0) || p->n_spans >= RR_PLOT_MAX_SPANS)
+        return;
+    rr_plot_span *sp = &p->spans[p->n_spans++];
+    sp->x0 = x0;
+    sp->x1 = INFINITY;
+    snprintf(sp->label, sizeof sp->label,
+             "after the tip-over (%s): roll-plane continuation, not the 9-DOF model", note);
+    snprintf(sp->short_label, sizeof sp->short_label,
+             "roll-plane continuation (from %.2f s): not the 9-DOF model", x0);
+}
+
 int rr_plot_fig_build(const rr_plot_set *s, int k, rr_plot_figure *f, double *scratch, rr_diag *d) {
     const rr_plot_fig_spec *fs = &s->fig[k];
     const int deg = rr_plot_set_angles(s);
@@ -596,7 +637,7 @@ int rr_plot_fig_build(const rr_plot_set *s, int k, rr_plot_figure *f, double *sc
     f->n_panels = fs->n_panels;
     snprintf(f->title, sizeof f->title, "%s", fs->title);
     size_t used = 0;
-    int any_spin = 0;
+    int any_spin = 0, any_cont = 0;
     rr_plot_error err = {0};
     int have_err = 0;
     double t_cmp = NAN;
@@ -697,6 +738,9 @@ int rr_plot_fig_build(const rr_plot_set *s, int k, rr_plot_figure *f, double *sc
         if (ps->kind == RR_PANEL_TIME) {
             add_spinout_spans(s, ps, p, 0);
             any_spin |= p->n_spans > 0;
+            int before = p->n_spans;
+            add_continuation_span(s, ps, p);
+            any_cont |= p->n_spans > before;
         }
         if (ps->n_runs == 1 && ps->n_runs < 2 && fs->n_panels > 1)
             snprintf(p->title, sizeof p->title, "%s", s->run[ps->run[0]].label);
@@ -737,7 +781,10 @@ int rr_plot_fig_build(const rr_plot_set *s, int k, rr_plot_figure *f, double *sc
         CAP("Shaded: after spin-out (body slip beyond the validity limit), not physical");
         /* the runs and times, once, from the first panel with a span */
         for (int pi = 0; pi < f->n_panels; pi++) {
-            const char *l = f->panel[pi].n_spans ? f->panel[pi].spans[0].label : "";
+            const char *l =
+                f->panel[pi].n_spans && !strncmp(f->panel[pi].spans[0].label, "after spin-out", 14)
+                    ? f->panel[pi].spans[0].label
+                    : "";
             const char *a = strchr(l, '('), *b = strrchr(l, ')');
             if (a && b && b > a) {
                 CAP(" (%.*s)", (int)(b - a - 1), a + 1);
@@ -746,6 +793,10 @@ int rr_plot_fig_build(const rr_plot_set *s, int k, rr_plot_figure *f, double *sc
         }
         CAP(".");
     }
+    if (any_cont)
+        CAP("%sShaded after the tip-over: the roll-plane continuation (docs/rollover.md), drawn "
+            "for the picture; it is not the 9-DOF model and is left out of every comparison.",
+            any_spin ? " " : "");
 #undef CAP
     (void)used;
     return RR_OK;

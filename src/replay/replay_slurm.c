@@ -56,6 +56,10 @@ static int write_script(FILE *f, void *user) {
         fprintf(f, "#SBATCH --job-name=rollreplay-assemble\n");
         fprintf(f, "#SBATCH --output=%s/assemble.log\n", sc->logdir);
     }
+    if (s->partition && s->partition[0])
+        fprintf(f, "#SBATCH --partition=%s\n", s->partition);
+    if (s->time_limit && s->time_limit[0])
+        fprintf(f, "#SBATCH --time=%s\n", s->time_limit);
     fputs("#SBATCH --ntasks=1\n#SBATCH --chdir=", f);
     put_word(f, sc->cwd);
     fputs("\nexec", f);
@@ -91,6 +95,15 @@ int rr_replay_slurm_write(const rr_replay_slurm *s, rr_replay_slurm_result *res,
         rr_diag_set(d, NULL, 0, "--slurm", "1..10000 shards", NULL, NULL);
         return RR_EINVAL;
     }
+    /* one line of #SBATCH each: no newline or shell-active text may get into the script */
+    const char *words[2] = {s->partition, s->time_limit},
+               *keys[2] = {"--partition", "--time-limit"};
+    for (int k = 0; k < 2; k++)
+        if (words[k] && (!words[k][0] || strpbrk(words[k], " \t\n\r'\"\\$`;&|<>"))) {
+            rr_diag_set(d, NULL, 0, keys[k],
+                        k ? "a Slurm time (e.g. 00:30:00)" : "a partition name", words[k], NULL);
+            return RR_EINVAL;
+        }
     script sc;
     memset(&sc, 0, sizeof sc);
     sc.s = s;

@@ -27,8 +27,15 @@ ARGS=(--size 160x96 --fps 10 --time 0:2 --quiet)
     { echo "FAIL: reference render"; exit 1; }
 mkdir -p "$tmp/out"
 "$RR" render "$tmp/sim/trajectory.csv" -o "$tmp/out" "${ARGS[@]}" --video "$tmp/out/v.mp4" \
-    --slurm 3 --submit >"$tmp/submit.txt" 2>&1 || { echo "FAIL: --slurm --submit"; cat "$tmp/submit.txt"; exit 1; }
+    --slurm 3 --submit --partition debug --time-limit 00:10:00 >"$tmp/submit.txt" 2>&1 ||
+    { echo "FAIL: --slurm --submit"; cat "$tmp/submit.txt"; exit 1; }
 cat "$tmp/submit.txt"
+for s in frames assemble; do
+    grep -qx '#SBATCH --partition=debug' "$tmp/out/slurm/$s.sbatch" &&
+        grep -qx '#SBATCH --time=00:10:00' "$tmp/out/slurm/$s.sbatch" &&
+        echo "ok   $s.sbatch: --partition and --time-limit" ||
+        { echo "FAIL: $s.sbatch lacks the partition / time limit"; fail=1; }
+done
 jobs=$(sed -n 's/.*submitted array job \([0-9]*\), assemble job \([0-9]*\).*/\1 \2/p' "$tmp/submit.txt")
 [ -n "$jobs" ] || { echo "FAIL: no job ids"; exit 1; }
 # shellcheck disable=SC2086
