@@ -337,6 +337,35 @@ int rr_summary_write_extra(const char *path, const rr_scene *sc, const rr_run_re
                            const char *extra_key, const char *extra_json, unsigned write_flags,
                            rr_diag *d);
 
+/* ---------------------------------------------------------------- results tables */
+/* A sweep's results.csv (docs/sweep.md) read back as text: "# key = value" lines before the
+ * header, a header row of column names (units in the names), one row of cells per case. The
+ * columns between "input_hash" and "status" are the sweep's varied keys (n_keys of them, from
+ * key_col on). Read with libcsv after rr_text_check. */
+typedef struct rr_table {
+    int n_meta;
+    char **meta_key, **meta_val; /* "# key = value" lines, in order */
+    int ncols;
+    char **col; /* header names */
+    int nrows;
+    char **cell;         /* nrows x ncols texts ("" = empty) */
+    int key_col, n_keys; /* varied keys: columns key_col .. key_col + n_keys - 1 */
+} rr_table;
+
+/* Reads a results table. A row whose cell count differs from the header's is RR_EPARSE naming
+ * the file and line; no header is RR_EPARSE. On failure t is empty. Nullable: d. */
+int rr_table_read(const char *path, rr_table *t, rr_diag *d);
+/* Frees the table (it is left empty). Nullable: t. */
+void rr_table_free(rr_table *t);
+/* Column index of name, -1 if there is none. */
+int rr_table_find(const rr_table *t, const char *name);
+/* Value of a "# key = value" line, NULL if there is none. */
+const char *rr_table_meta(const rr_table *t, const char *key);
+/* The cell of row r, column c as text ("" when out of range). */
+const char *rr_table_text(const rr_table *t, int r, int c);
+/* The cell as a number: NAN when empty, not a number or out of range. */
+double rr_table_num(const rr_table *t, int r, int c);
+
 /* ---------------------------------------------------------------- PNG */
 /* Writes RGBA (or RGB when drop_alpha) with the given zlib level (0-9) and no filtering when
  * level <= 1, atomically. */

@@ -78,11 +78,14 @@ typedef enum rr_plot_dash {
 typedef struct rr_plot_series {
     const double *x, *y;
     int n;
-    char label[128]; /* legend text, "" = not in the legend */
-    int dash;        /* rr_plot_dash, -1 = by series index */
-    int color;       /* palette index 0..7, -1 = by series index */
-    int markers;     /* 1: also draw a marker at every point (shape by series index) */
-    double width_pt; /* line width, 0 = default (1.4 pt) */
+    char label[128];  /* legend text, "" = not in the legend */
+    int dash;         /* rr_plot_dash, -1 = by series index */
+    int color;        /* palette index 0..7, -1 = by series index */
+    int markers;      /* 1: also draw a marker at every point (shape by series index); 2: the
+                       * markers only, no line (scattered points) */
+    int marker_shape; /* 0 = by series index, else 1 + shape (0 circle, 1 square, 2 triangle,
+                       * 3 diamond, 4 cross) */
+    double width_pt;  /* line width, 0 = default (1.4 pt) */
 } rr_plot_series;
 
 /* A shaded x-range with a note, e.g. the region after spin-out. */
@@ -91,6 +94,23 @@ typedef struct rr_plot_span {
     char label[256];
     char short_label[96]; /* drawn instead when label would take over half the panel's height */
 } rr_plot_span;
+
+/* A scalar field on a rectangular grid drawn under the series: a filled map (the value at every
+ * pixel interpolated bilinearly between the grid nodes, coloured in bands at the colour bar's
+ * ticks and halfway between them), an optional contour line at one level with its label on the line
+ * (marching squares with the same linear interpolation along the cell edges), and a colour bar
+ * right of the panel. The arrays are borrowed like a series'. */
+typedef struct rr_plot_field {
+    const double *x, *y; /* nx and ny node coordinates, strictly increasing */
+    const double *z;     /* nx * ny values, z[j * nx + i] at (x[i], y[j]); NAN = no value (the
+                          * cells around it are left blank) */
+    int nx, ny;
+    double zmin, zmax;    /* colour scale, NAN = the data's range (widened to nice ticks) */
+    int diverging;        /* 1: blue above the contour level, red below it (e.g. RCF at 0) */
+    double level;         /* the contour drawn as a line, NAN = none */
+    char level_label[64]; /* its label on the line ("RCF = 0"), "" = none */
+    char zlabel[128];     /* colour bar label (units as in axis labels) */
+} rr_plot_field;
 
 typedef struct rr_plot_panel {
     char title[128]; /* "" = none */
@@ -106,7 +126,8 @@ typedef struct rr_plot_panel {
     rr_plot_series series[RR_PLOT_MAX_SERIES];
     int n_spans;
     rr_plot_span spans[RR_PLOT_MAX_SPANS]; /* notes word-wrap inside the plot area */
-    char note[256]; /* small text in the top-left corner of the plot area, "" = none */
+    char note[256];             /* small text in the top-left corner of the plot area, "" = none */
+    const rr_plot_field *field; /* nullable: a filled map under the series (borrowed) */
 } rr_plot_panel;
 
 typedef struct rr_plot_figure {
@@ -138,6 +159,7 @@ typedef struct rr_plot_layout {
         int legend_above;                    /* 1: the legend sits in rows above the plot area */
         int ylabel_lines;                    /* the y label's lines (1, or 2 when too long) */
         double ylabel_pt;                    /* its font size (smaller only if 2 lines overflow) */
+        double zmin, zmax, ztick0, zstep;    /* a field's colour scale and its bar's ticks */
     } panel[RR_PLOT_MAX_PANELS];
 } rr_plot_layout;
 
@@ -361,6 +383,20 @@ int rr_plot_set_make(const rr_plot_set *s, const char *outdir, rr_plot_stats *st
  * values and must hold at least rr_plot_fig_scratch_len(s, k) doubles). */
 size_t rr_plot_fig_scratch_len(const rr_plot_set *s, int k);
 int rr_plot_fig_build(const rr_plot_set *s, int k, rr_plot_figure *f, double *scratch, rr_diag *d);
+
+/* ---------------------------------------------------------------- sweep figures */
+/* Figures of a sweep directory (DIR/results.csv, docs/sweep.md) into outdir, in the formats,
+ * size, fonts and angle units of style (a set made with rr_plot_set_init and the command-line
+ * options; its runs and figures are not used): every metric column that is not the same in every
+ * case against the first numeric varied key, one line per value of the next varied key with at
+ * most 7 values, spun-out cases marked; with two numeric varied keys, a filled map of min RCF
+ * over them with the RCF = 0 boundary drawn and labelled and the spun-out and failed cases
+ * marked, and with search: the same map of the threshold. outdir/FIGURES.md lists them. Where
+ * more keys vary than a figure has axes, each point is the worst case of its group (lowest min
+ * RCF). Returns RR_OK, RR_ENOTFOUND (no results.csv), RR_EPARSE (not a results table, with file
+ * and line), RR_EINVAL (no numeric varied key) or a write error. Nullable: st, d. */
+int rr_plot_sweep_make(const rr_plot_set *style, const char *dir, const char *outdir,
+                       rr_plot_stats *st, rr_diag *d);
 
 /* Display conversion for a channel unit ("rad" -> deg when angles_deg, "m" -> unit "mm", ...):
  * returns the factor and writes the display unit text. */

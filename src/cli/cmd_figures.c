@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "cli.h"
 #include "rollreplay/rr_io.h"
@@ -12,10 +13,13 @@
 static void figures_usage(FILE *f) {
     fprintf(
         f, "usage: rollreplay figures SPEC.yaml [-o DIR] [options]\n"
-           "       rollreplay figures RUN_DIR|TRAJECTORY.csv|SCENE.yaml... [-o DIR] [options]\n\n"
+           "       rollreplay figures RUN_DIR|TRAJECTORY.csv|SCENE.yaml... [-o DIR] [options]\n"
+           "       rollreplay figures SWEEP_DIR [-o DIR] [options]\n\n"
            "A figure-set YAML (a file with a top-level figures: key) names runs, figures and\n"
            "claims (see docs/figures.md); the other arguments are runs overlaid in ad-hoc\n"
-           "figures, one per channel. A scene stands for its run directory out/<scene name>.\n\n"
+           "figures, one per channel. A scene stands for its run directory out/<scene name>.\n"
+           "A sweep directory (results.csv + sweep.json, rollreplay sweep) gives every metric\n"
+           "against the varied keys and the min RCF map (default DIR: SWEEP_DIR/figures).\n\n"
            "options:\n"
            "  -o, --output DIR      output directory (default: the spec's output:, else\n"
            "                        out/figures)\n"
@@ -45,6 +49,17 @@ static void figures_usage(FILE *f) {
            "                        out/<scene name>/), so one command makes the whole set\n"
            "  -q, --quiet           no summary line\n"
            "exit status: 0 success, 2 error\n");
+}
+
+/* a directory holding results.csv and sweep.json is a sweep (rollreplay sweep) */
+static int is_sweep_dir(const char *path) {
+    char p[1200];
+    struct stat sb;
+    snprintf(p, sizeof p, "%.1000s/results.csv", path);
+    if (stat(p, &sb) != 0 || !S_ISREG(sb.st_mode))
+        return 0;
+    snprintf(p, sizeof p, "%.1000s/sweep.json", path);
+    return stat(p, &sb) == 0 && S_ISREG(sb.st_mode);
 }
 
 /* a YAML file with a top-level "figures:" key is a figure set */
@@ -286,7 +301,15 @@ int cmd_figures(int argc, char **argv) {
     rr_diag_clear(&d);
     rr_plot_set_init(s);
     int rc;
-    if (is_spec(pos[0])) {
+    const int sweep = is_sweep_dir(pos[0]);
+    if (sweep) {
+        if (npos > 1) {
+            fprintf(stderr, "rollreplay: figures: give one sweep directory (got %d arguments)\n",
+                    npos);
+            goto out;
+        }
+        snprintf(s->output, sizeof s->output, "%.500s/figures", pos[0]);
+    } else if (is_spec(pos[0])) {
         if (npos > 1) {
             fprintf(stderr, "rollreplay: figures: give one figure spec, or runs (not both)\n");
             goto out;
@@ -445,6 +468,19 @@ int cmd_figures(int argc, char **argv) {
     if (!outdir)
         outdir = s->output;
 
+    if (sweep) {
+        rr_plot_stats st;
+        rc = rr_plot_sweep_make(s, pos[0], outdir, &st, &d);
+        if (rc != RR_OK) {
+            rr_cli_error("figures", rc, &d);
+            goto out;
+        }
+        if (!quiet)
+            printf("rollreplay: figures: sweep %s: %d figures, %d files in %s (%.2f s)\n", pos[0],
+                   st.n_figures, st.n_files, outdir, st.seconds);
+        status = 0;
+        goto out;
+    }
     if (simulate && (rc = simulate_scenes(s, quiet)) != 0) {
         status = rc;
         goto out;

@@ -5,6 +5,7 @@
  * font API with DejaVu Sans, no hinting, so PNG and SVG bytes are deterministic.
  */
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -21,6 +22,8 @@
 #define DEFAULT_LINE_PT 1.4
 #define TICK_PT 3.5
 #define PAD_PT 4.0
+#define BAR_PT 10.0    /* colour bar width */
+#define BAR_GAP_PT 8.0 /* between the plot area and the colour bar */
 
 /* palette (Okabe-Ito, colour-blind safe), black first so one-colour prints stay readable */
 static const double palette[8][3] = {
@@ -136,6 +139,27 @@ static void data_range(const rr_plot_panel *p, int axis, double *lo, double *hi)
                 *hi = v[i];
         }
     }
+    if (p->field && p->field->nx > 0 && p->field->ny > 0) {
+        const double *v = axis ? p->field->y : p->field->x;
+        int n = axis ? p->field->ny : p->field->nx;
+        *lo = fmin(*lo, v[0]);
+        *hi = fmax(*hi, v[n - 1]);
+    }
+    if (!isfinite(*lo)) {
+        *lo = 0;
+        *hi = 1;
+    }
+}
+
+/* the finite range of a field's values */
+static void field_range(const rr_plot_field *fz, double *lo, double *hi) {
+    *lo = INFINITY;
+    *hi = -INFINITY;
+    for (long k = 0; k < (long)fz->nx * fz->ny; k++)
+        if (isfinite(fz->z[k])) {
+            *lo = fmin(*lo, fz->z[k]);
+            *hi = fmax(*hi, fz->z[k]);
+        }
     if (!isfinite(*lo)) {
         *lo = 0;
         *hi = 1;
@@ -616,7 +640,27 @@ static int layout_with(cairo_t *cr, const rr_plot_figure *f, rr_plot_layout *L, 
      * line), and shrinks only if two lines still do not fit; legends above a panel take rows
      * there. The heights depend on the width (legend rows) and the width on the heights (label
      * lines): iterate to a fixed point (three passes at most). */
-    double mr = isfinite(f->margin_pt[1]) ? f->margin_pt[1] : 12;
+    /* a field's colour scale; its bar (and the bar's tick labels and label) widen the right
+     * margin */
+    double bar_w = 0;
+    for (int i = 0; i < f->n_panels; i++) {
+        const rr_plot_field *fz = f->panel[i].field;
+        if (!fz || fz->nx < 2 || fz->ny < 2)
+            continue;
+        double lo, hi, wmax = 0;
+        field_range(fz, &lo, &hi);
+        axis_limits(fz->zmin, fz->zmax, lo, hi, 0, 6, 0.0, &L->panel[i].zmin, &L->panel[i].zmax,
+                    &L->panel[i].ztick0, &L->panel[i].zstep);
+        for (double v = L->panel[i].ztick0; v <= L->panel[i].zmax + 1e-9 * L->panel[i].zstep;
+             v += L->panel[i].zstep) {
+            char b[64];
+            fmt_tick(b, sizeof b, v, L->panel[i].zstep);
+            wmax = fmax(wmax, text_w(cr, b));
+        }
+        bar_w = fmax(bar_w, BAR_GAP_PT + BAR_PT + TICK_PT + 2 + wmax + 4 +
+                                (fz->zlabel[0] ? ts.line_h : 0));
+    }
+    double mr = isfinite(f->margin_pt[1]) ? f->margin_pt[1] : 12 + bar_w;
     int title_lines = 0;
     if (f->title[0]) {
         set_font(cr, ts.title, 1);
@@ -852,6 +896,9 @@ static int series_dash(const rr_plot_series *s, int k) {
 static int series_color(const rr_plot_series *s, int k) {
     return s->color >= 0 ? s->color % 8 : k % 8;
 }
+static int series_shape(const rr_plot_series *s, int k) {
+    return s->marker_shape > 0 ? s->marker_shape - 1 : k;
+}
 
 /* one series: a single path (NAN breaks it into sub-paths), then its markers as another */
 static void draw_series(cairo_t *cr, const rr_plot_layout *L, int i, const rr_plot_series *s,
@@ -864,11 +911,15 @@ static void draw_series(cairo_t *cr, const rr_plot_layout *L, int i, const rr_pl
     set_dash(cr, series_dash(s, k), lw);
     cairo_new_path(cr);
     int pen = 0;
+    if (s->markers == 2)
+        pen = -1; /* markers only */
     for (int j = 0; j < s->n; j++) {
         if (!isfinite(s->x[j]) || !isfinite(s->y[j])) {
             pen = 0;
             continue;
         }
+        if (pen < 0)
+            break;
         double px, py;
         map_pt(L, i, s->x[j], s->y[j], &px, &py);
         if (pen)
@@ -880,13 +931,13 @@ static void draw_series(cairo_t *cr, const rr_plot_layout *L, int i, const rr_pl
     cairo_stroke(cr);
     if (s->markers) {
         cairo_set_dash(cr, NULL, 0, 0);
-        cairo_set_line_width(cr, 0.9);
+        cairo_set_line_width(cr, s->markers == 2 ? lw : 0.9);
         for (int j = 0; j < s->n; j++) {
             if (!isfinite(s->x[j]) || !isfinite(s->y[j]))
                 continue;
             double px, py;
             map_pt(L, i, s->x[j], s->y[j], &px, &py);
-            marker(cr, k, px, py, 2.6);
+            marker(cr, series_shape(s, k), px, py, s->markers == 2 ? 3.2 : 2.6);
         }
         cairo_stroke(cr);
     }
@@ -976,6 +1027,259 @@ static double legend_place(const rr_plot_figure *f, const rr_plot_layout *L, int
     return best;
 }
 
+/* ---------------------------------------------------------------- fields (heat maps) */
+/* colour of value v on panel i's scale: diverging (red below the level, white at it, blue
+ * above; ColorBrewer RdBu's ends) or sequential (viridis, five of its anchors) */
+static void field_color(const rr_plot_field *fz, double lo, double hi, double v, double rgb[3]) {
+    static const double seq[5][3] = {{0.267, 0.005, 0.329},
+                                     {0.229, 0.322, 0.546},
+                                     {0.128, 0.567, 0.551},
+                                     {0.369, 0.789, 0.383},
+                                     {0.993, 0.906, 0.144}};
+    static const double red[3] = {0.698, 0.094, 0.169}, mid[3] = {0.969, 0.969, 0.969},
+                        blue[3] = {0.129, 0.400, 0.675};
+    if (fz->diverging && isfinite(fz->level)) {
+        double t;
+        const double *end;
+        if (v < fz->level) {
+            t = lo < fz->level ? (fz->level - v) / (fz->level - lo) : 1;
+            end = red;
+        } else {
+            t = hi > fz->level ? (v - fz->level) / (hi - fz->level) : 1;
+            end = blue;
+        }
+        t = fmin(1, fmax(0, t));
+        for (int c = 0; c < 3; c++)
+            rgb[c] = mid[c] + (end[c] - mid[c]) * (0.15 + 0.85 * t);
+        return;
+    }
+    double t = hi > lo ? fmin(1, fmax(0, (v - lo) / (hi - lo))) * 4 : 0;
+    int k = (int)fmin(3, floor(t));
+    for (int c = 0; c < 3; c++)
+        rgb[c] = seq[k][c] + (seq[k + 1][c] - seq[k][c]) * (t - k);
+}
+
+/* the band value v falls in: the middle of its half tick interval of the colour bar */
+static double band_of(const rr_plot_layout *L, int i, double v) {
+    const double t0 = L->panel[i].ztick0, st = 0.5 * L->panel[i].zstep;
+    double b = floor((v - t0) / st);
+    double m = t0 + (b + 0.5) * st;
+    return fmin(L->panel[i].zmax, fmax(L->panel[i].zmin, m));
+}
+
+/* cell index and fraction of coordinate v in the increasing nodes c[0..n-1]; -1 outside */
+static int cell_of(const double *c, int n, double v, double *frac) {
+    if (!(v >= c[0] && v <= c[n - 1]))
+        return -1;
+    int lo = 0, hi = n - 1;
+    while (hi - lo > 1) {
+        int m = (lo + hi) / 2;
+        if (c[m] <= v)
+            lo = m;
+        else
+            hi = m;
+    }
+    *frac = (v - c[lo]) / (c[lo + 1] - c[lo]);
+    return lo;
+}
+
+static double bilinear(const rr_plot_field *fz, int ci, double fx, int cj, double fy) {
+    const double *z = fz->z;
+    const int nx = fz->nx;
+    double a = z[cj * nx + ci], b = z[cj * nx + ci + 1], c = z[(cj + 1) * nx + ci],
+           e = z[(cj + 1) * nx + ci + 1];
+    return (a * (1 - fx) + b * fx) * (1 - fy) + (c * (1 - fx) + e * fx) * fy;
+}
+
+/* the filled map: an image at the device resolution (at least 2 px per point) painted into the
+ * plot area; pixels outside the grid or in a cell with a missing corner stay transparent */
+static void draw_field(cairo_t *cr, const rr_plot_layout *L, int i, const rr_plot_field *fz) {
+    const double x0 = L->panel[i].x, y0 = L->panel[i].y, w = L->panel[i].w, h = L->panel[i].h;
+    double sx = 1, sy = 0;
+    cairo_user_to_device_distance(cr, &sx, &sy);
+    const double scale = fmax(2.0, hypot(sx, sy));
+    const int W = (int)ceil(w * scale), H = (int)ceil(h * scale);
+    cairo_surface_t *img = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, W, H);
+    if (cairo_surface_status(img) != CAIRO_STATUS_SUCCESS) {
+        cairo_surface_destroy(img);
+        return;
+    }
+    cairo_surface_flush(img);
+    unsigned char *data = cairo_image_surface_get_data(img);
+    const int stride = cairo_image_surface_get_stride(img);
+    int *cx = malloc((size_t)W * sizeof *cx);
+    double *fxs = malloc((size_t)W * sizeof *fxs);
+    if (!cx || !fxs) {
+        free(cx);
+        free(fxs);
+        cairo_surface_destroy(img);
+        return;
+    }
+    const double xmin = L->panel[i].xmin, xmax = L->panel[i].xmax, ymin = L->panel[i].ymin,
+                 ymax = L->panel[i].ymax;
+    for (int u = 0; u < W; u++)
+        cx[u] = cell_of(fz->x, fz->nx, xmin + (u + 0.5) / W * (xmax - xmin), &fxs[u]);
+    for (int v = 0; v < H; v++) {
+        uint32_t *row = (uint32_t *)(void *)(data + (size_t)v * (size_t)stride);
+        double fy;
+        int cj = cell_of(fz->y, fz->ny, ymax - (v + 0.5) / H * (ymax - ymin), &fy);
+        for (int u = 0; u < W; u++) {
+            row[u] = 0;
+            if (cj < 0 || cx[u] < 0)
+                continue;
+            double z = bilinear(fz, cx[u], fxs[u], cj, fy);
+            if (!isfinite(z))
+                continue;
+            double rgb[3];
+            field_color(fz, L->panel[i].zmin, L->panel[i].zmax, band_of(L, i, z), rgb);
+            row[u] = 0xff000000u | (uint32_t)lround(rgb[0] * 255) << 16 |
+                     (uint32_t)lround(rgb[1] * 255) << 8 | (uint32_t)lround(rgb[2] * 255);
+        }
+    }
+    free(cx);
+    free(fxs);
+    cairo_surface_mark_dirty(img);
+    cairo_save(cr);
+    cairo_translate(cr, x0, y0);
+    cairo_scale(cr, w / W, h / H);
+    cairo_set_source_surface(cr, img, 0, 0);
+    cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+    cairo_paint(cr);
+    cairo_restore(cr);
+    cairo_surface_destroy(img);
+}
+
+/* the contour at fz->level: marching squares, the crossing on each cell edge by linear
+ * interpolation (saddles split by the cell's mean). Returns the number of segments; the label
+ * anchor (the segment midpoint farthest from the plot area's edges) into *ax, *ay. */
+static int draw_contour(cairo_t *cr, const rr_plot_layout *L, int i, const rr_plot_field *fz,
+                        double *ax, double *ay) {
+    const double lv = fz->level;
+    const double x0 = L->panel[i].x, y0 = L->panel[i].y, w = L->panel[i].w, h = L->panel[i].h;
+    int nseg = 0;
+    double best = -1;
+    cairo_new_path(cr);
+    for (int cj = 0; cj + 1 < fz->ny; cj++)
+        for (int ci = 0; ci + 1 < fz->nx; ci++) {
+            /* corners counter-clockwise from (ci, cj) */
+            const int ix[4] = {ci, ci + 1, ci + 1, ci}, iy[4] = {cj, cj, cj + 1, cj + 1};
+            double z[4];
+            int code = 0, ok = 1;
+            for (int k = 0; k < 4; k++) {
+                z[k] = fz->z[iy[k] * fz->nx + ix[k]];
+                ok = ok && isfinite(z[k]);
+                code |= (z[k] >= lv) << k;
+            }
+            if (!ok || code == 0 || code == 15)
+                continue;
+            /* crossing points on the four edges (k -> k+1) */
+            double px[4], py[4];
+            int has[4];
+            for (int k = 0; k < 4; k++) {
+                int a = k, b = (k + 1) & 3;
+                has[k] = ((z[a] >= lv) != (z[b] >= lv));
+                if (!has[k])
+                    continue;
+                double t = (lv - z[a]) / (z[b] - z[a]);
+                double xa = fz->x[ix[a]], ya = fz->y[iy[a]], xb = fz->x[ix[b]], yb = fz->y[iy[b]];
+                map_pt(L, i, xa + t * (xb - xa), ya + t * (yb - ya), &px[k], &py[k]);
+            }
+            int pairs[2][2], np = 0;
+            if (code == 5 || code == 10) { /* saddle: the mean decides which corners join */
+                double m = 0.25 * (z[0] + z[1] + z[2] + z[3]);
+                int join02 = (m >= lv) == (z[0] >= lv);
+                if (join02 == (code == 5)) {
+                    pairs[0][0] = 0, pairs[0][1] = 1, pairs[1][0] = 2, pairs[1][1] = 3;
+                } else {
+                    pairs[0][0] = 0, pairs[0][1] = 3, pairs[1][0] = 1, pairs[1][1] = 2;
+                }
+                np = 2;
+            } else {
+                int e[2], ne = 0;
+                for (int k = 0; k < 4 && ne < 2; k++)
+                    if (has[k])
+                        e[ne++] = k;
+                pairs[0][0] = e[0], pairs[0][1] = e[1];
+                np = 1;
+            }
+            for (int q = 0; q < np; q++) {
+                int a = pairs[q][0], b = pairs[q][1];
+                cairo_move_to(cr, px[a], py[a]);
+                cairo_line_to(cr, px[b], py[b]);
+                double mx = 0.5 * (px[a] + px[b]), my = 0.5 * (py[a] + py[b]);
+                double room = fmin(fmin(mx - x0, x0 + w - mx), fmin(my - y0, y0 + h - my));
+                if (room > best) {
+                    best = room;
+                    *ax = mx;
+                    *ay = my;
+                }
+                nseg++;
+            }
+        }
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 1.8);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    cairo_set_dash(cr, NULL, 0, 0);
+    cairo_stroke(cr);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+    return nseg;
+}
+
+/* the colour bar right of panel i: the bands, a frame, ticks with labels, the level marked */
+static void draw_colorbar(cairo_t *cr, const rr_plot_layout *L, int i, const rr_plot_field *fz,
+                          const text_sizes *ts) {
+    const double bx = L->panel[i].x + L->panel[i].w + BAR_GAP_PT, by = L->panel[i].y,
+                 bh = L->panel[i].h;
+    const double lo = L->panel[i].zmin, hi = L->panel[i].zmax, st = L->panel[i].zstep;
+    if (!(hi > lo))
+        return;
+#define ZY(v) (by + bh - ((v)-lo) / (hi - lo) * bh)
+    for (double v = L->panel[i].ztick0 - st; v < hi; v += 0.5 * st) {
+        double a = fmax(lo, v), b = fmin(hi, v + 0.5 * st);
+        if (!(b > a))
+            continue;
+        double rgb[3];
+        field_color(fz, lo, hi, band_of(L, i, 0.5 * (a + b)), rgb);
+        cairo_set_source_rgb(cr, rgb[0], rgb[1], rgb[2]);
+        cairo_rectangle(cr, bx, ZY(b), BAR_PT, ZY(a) - ZY(b));
+        cairo_fill(cr);
+    }
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_set_line_width(cr, 0.8);
+    cairo_rectangle(cr, bx, by, BAR_PT, bh);
+    cairo_stroke(cr);
+    if (isfinite(fz->level) && fz->level > lo && fz->level < hi) {
+        cairo_set_line_width(cr, 1.8);
+        cairo_move_to(cr, bx, ZY(fz->level));
+        cairo_line_to(cr, bx + BAR_PT, ZY(fz->level));
+        cairo_stroke(cr);
+    }
+    set_font(cr, ts->font, 0);
+    set_role(cr, RR_TEXT_TICK, i);
+    cairo_set_line_width(cr, 0.8);
+    double wmax = 0;
+    char b[64];
+    for (double v = L->panel[i].ztick0; v <= hi + 1e-9 * st; v += st) {
+        double y = ZY(v);
+        cairo_move_to(cr, bx + BAR_PT, y);
+        cairo_line_to(cr, bx + BAR_PT + TICK_PT, y);
+        cairo_stroke(cr);
+        fmt_tick(b, sizeof b, v, st);
+        wmax = fmax(wmax, text_w(cr, b));
+        text_at(cr, bx + BAR_PT + TICK_PT + 2, y, 0, 0.5, b);
+    }
+    if (fz->zlabel[0]) {
+        set_role(cr, RR_TEXT_YLABEL, i);
+        cairo_save(cr);
+        cairo_translate(cr, bx + BAR_PT + TICK_PT + 2 + wmax + 4, by + bh / 2);
+        cairo_rotate(cr, RR_PI / 2);
+        text_at_m(cr, 0, 0, 0.5, 1, fz->zlabel, 1);
+        cairo_restore(cr);
+    }
+#undef ZY
+}
+
 static void draw_panel(cairo_t *cr, const rr_plot_figure *f, const rr_plot_layout *L, int i,
                        const text_sizes *ts) {
     const rr_plot_panel *p = &f->panel[i];
@@ -1007,6 +1311,20 @@ static void draw_panel(cairo_t *cr, const rr_plot_figure *f, const rr_plot_layou
         cairo_restore(cr);
     }
 
+    /* a field under everything else; its contour goes on top of it, under the series */
+    const rr_plot_field *fz = p->field && p->field->nx >= 2 && p->field->ny >= 2 ? p->field : NULL;
+    double lab_x = NAN, lab_y = NAN;
+    int n_contour = 0;
+    if (fz) {
+        cairo_save(cr);
+        cairo_rectangle(cr, x0, y0, w, h);
+        cairo_clip(cr);
+        draw_field(cr, L, i, fz);
+        if (isfinite(fz->level))
+            n_contour = draw_contour(cr, L, i, fz, &lab_x, &lab_y);
+        cairo_restore(cr);
+    }
+
     /* grid */
     if (p->grid) {
         cairo_set_source_rgb(cr, 0.86, 0.86, 0.86);
@@ -1025,7 +1343,7 @@ static void draw_panel(cairo_t *cr, const rr_plot_figure *f, const rr_plot_layou
         cairo_stroke(cr);
     }
     /* zero line when zero is inside the y range */
-    if (L->panel[i].ymin < 0 && L->panel[i].ymax > 0) {
+    if (!fz && L->panel[i].ymin < 0 && L->panel[i].ymax > 0) {
         map_pt(L, i, 0, 0, &px, &py);
         cairo_set_source_rgb(cr, 0.55, 0.55, 0.55);
         cairo_set_line_width(cr, 0.6);
@@ -1039,15 +1357,40 @@ static void draw_panel(cairo_t *cr, const rr_plot_figure *f, const rr_plot_layou
     cairo_rectangle(cr, x0, y0, w, h);
     cairo_clip(cr);
     for (int k = 0; k < p->n_series; k++)
-        draw_series(cr, L, i, &p->series[k], k);
+        if (!fz || p->series[k].markers != 2)
+            draw_series(cr, L, i, &p->series[k], k);
     cairo_restore(cr);
+    /* marks on a field sit on its nodes, the edge ones included: not clipped */
+    for (int k = 0; fz && k < p->n_series; k++)
+        if (p->series[k].markers == 2)
+            draw_series(cr, L, i, &p->series[k], k);
     cairo_set_dash(cr, NULL, 0, 0);
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+    box avoid[RR_PLOT_MAX_SPANS + 2];
+    int n_avoid = 0;
+    /* the contour's label on the line, on a white ground kept inside the plot area */
+    if (fz && n_contour > 0 && fz->level_label[0]) {
+        set_font(cr, ts->small, 1);
+        set_role(cr, RR_TEXT_NOTE, i);
+        cairo_font_extents_t fe;
+        cairo_font_extents(cr, &fe);
+        double tw = text_w(cr, fz->level_label), th = fe.ascent * 0.78;
+        double tx = fmin(fmax(lab_x - tw / 2, x0 + 3), x0 + w - tw - 3);
+        double ty = fmin(fmax(lab_y + th / 2, y0 + th + 3), y0 + h - 3);
+        box bb = {tx - 2.5, ty - th - 2.5, tx + tw + 2.5, ty + 2.5};
+        cairo_set_source_rgba(cr, 1, 1, 1, 0.9);
+        cairo_rectangle(cr, bb.x0, bb.y0, bb.x1 - bb.x0, bb.y1 - bb.y0);
+        cairo_fill(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        text_at(cr, tx, ty, 0, 1, fz->level_label);
+        avoid[n_avoid++] = bb;
+        set_font(cr, ts->font, 0);
+    }
+    if (fz)
+        draw_colorbar(cr, L, i, fz, ts);
     /* span notes on top of the data, on a white ground, word-wrapped to the room right of the
      * span's start (or the whole plot width when that is too narrow), lines stacked up from the
      * bottom of the plot area: never clipped */
-    box avoid[RR_PLOT_MAX_SPANS + 1];
-    int n_avoid = 0;
     double ybot = y0 + h - 4; /* baseline of the next note's last line; notes stack upwards */
     set_font(cr, ts->small, 0);
     set_role(cr, RR_TEXT_SPAN, i);
@@ -1083,7 +1426,7 @@ static void draw_panel(cairo_t *cr, const rr_plot_figure *f, const rr_plot_layou
         cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);
         for (int l = 0; l < nl; l++)
             text_at(cr, tx, ybot - (nl - 1 - l) * lh, 0, 1, lines[l]);
-        if (n_avoid < RR_PLOT_MAX_SPANS)
+        if (n_avoid < RR_PLOT_MAX_SPANS + 1)
             avoid[n_avoid++] = bb;
         ybot = bb.y0 - 3 - (fe.descent > 0 ? fe.descent : 0);
     }
@@ -1153,7 +1496,7 @@ static void draw_panel(cairo_t *cr, const rr_plot_figure *f, const rr_plot_layou
         text_at(cr, x0 + 4, y0 + 4, 0, 0, p->note);
         cairo_text_extents_t e;
         cairo_text_extents(cr, p->note, &e);
-        if (n_avoid < RR_PLOT_MAX_SPANS + 1)
+        if (n_avoid < RR_PLOT_MAX_SPANS + 2)
             avoid[n_avoid++] = (box){x0 + 2, y0 + 2, x0 + 6 + e.x_advance, y0 + 6 + ts->small_h};
     }
 
@@ -1192,13 +1535,16 @@ static void draw_panel(cairo_t *cr, const rr_plot_figure *f, const rr_plot_layou
             cairo_set_source_rgb(cr, c[0], c[1], c[2]);
             cairo_set_line_width(cr, lw);
             set_dash(cr, series_dash(s, k), lw);
-            cairo_move_to(cr, lx + 4, ly);
-            cairo_line_to(cr, lx + 4 + sample, ly);
-            cairo_stroke(cr);
+            if (s->markers != 2) {
+                cairo_move_to(cr, lx + 4, ly);
+                cairo_line_to(cr, lx + 4 + sample, ly);
+                cairo_stroke(cr);
+            }
             cairo_set_dash(cr, NULL, 0, 0);
             if (s->markers) {
-                cairo_set_line_width(cr, 0.9);
-                marker(cr, k, lx + 4 + sample / 2, ly, 2.6);
+                cairo_set_line_width(cr, s->markers == 2 ? lw : 0.9);
+                marker(cr, series_shape(s, k), lx + 4 + sample / 2, ly,
+                       s->markers == 2 ? 3.2 : 2.6);
                 cairo_stroke(cr);
             }
             cairo_set_source_rgb(cr, 0, 0, 0);
