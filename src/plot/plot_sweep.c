@@ -39,14 +39,14 @@ typedef struct sweep_data {
 /* ---------------------------------------------------------------- labels */
 /* "speed_kmh" -> "speed (km/h)", "max_abs_phi_rad" -> "max |φ| (deg)", with the factor from
  * SI to the unit shown; underscores never reach the drawing (they mean subscripts there) */
-static double col_label_parts(const char *name, int angles_deg, char *out, size_t n,
-                              char *uout, size_t un);
+static double col_label_parts(const char *name, int angles_deg, char *out, size_t n, char *uout,
+                              size_t un);
 static double col_label(const char *name, int angles_deg, char *out, size_t n) {
     return col_label_parts(name, angles_deg, out, n, NULL, 0);
 }
 /* the same, with the words alone in out and the unit in uout when uout is given */
-static double col_label_parts(const char *name, int angles_deg, char *out, size_t n,
-                              char *uout, size_t un) {
+static double col_label_parts(const char *name, int angles_deg, char *out, size_t n, char *uout,
+                              size_t un) {
     static const struct {
         const char *suffix, *unit, *want;
     } units[] = {{"_m2ps2", "m2ps2", ""}, {"_mps2", "mps2", ""}, {"_radps", "radps", ""},
@@ -144,8 +144,10 @@ static int load_data(const char *dir, sweep_data *sd, rr_diag *d) {
     sd->spin_col = rr_table_find(t, "t_spinout_s");
     sd->result_col = rr_table_find(t, "search_result");
     if (sd->status_col < 0 || rr_table_find(t, "input_hash") < 0) {
-        rr_diag_set(d, path, 0, "status", "a sweep's results table (index, input_hash, the varied "
-                    "keys, status, ...)", NULL, NULL);
+        rr_diag_set(d, path, 0, "status",
+                    "a sweep's results table (index, input_hash, the varied "
+                    "keys, status, ...)",
+                    NULL, NULL);
         return RR_EPARSE;
     }
     if (t->nrows == 0) {
@@ -356,14 +358,14 @@ static int line_figure(const rr_plot_set *style, const sweep_data *sd, int metri
         goto done;
     }
     snprintf(f->title, sizeof f->title, "%.60s: %.90s against %.90s", sweep_name, yl, xl);
-    snprintf(f->caption, sizeof f->caption,
-             "%d cases of sweep %.60s.%s%.100s%s Points are cases; a gap is a case without a value.%s",
-             t->nrows, sweep_name, kg ? " One line per value of " : "", kg ? gl : "",
-             kg ? "." : "",
-             sd->n_keys > (kg ? 2 : 1)
-                 ? " More keys vary than the figure has axes for: each point is the worst case "
-                   "of its group (the lowest min RCF over the other keys' values)."
-                 : "");
+    snprintf(
+        f->caption, sizeof f->caption,
+        "%d cases of sweep %.60s.%s%.100s%s Points are cases; a gap is a case without a value.%s",
+        t->nrows, sweep_name, kg ? " One line per value of " : "", kg ? gl : "", kg ? "." : "",
+        sd->n_keys > (kg ? 2 : 1)
+            ? " More keys vary than the figure has axes for: each point is the worst case "
+              "of its group (the lowest min RCF over the other keys' values)."
+            : "");
     if (ns > 0) {
         size_t l = strlen(f->caption);
         snprintf(f->caption + l, sizeof f->caption - l,
@@ -386,10 +388,9 @@ done:
 }
 
 /* a filled map of column z_col over keys kx x ky (both numeric); rcf: the RCF = 0 boundary */
-static int map_figure(const rr_plot_set *style, const sweep_data *sd, int z_col,
-                      const key_info *kx, const key_info *ky, int rcf, const char *sweep_name,
-                      const char *outdir, int angles, rr_plot_figure *f, md_line *md,
-                      rr_plot_stats *st, rr_diag *d) {
+static int map_figure(const rr_plot_set *style, const sweep_data *sd, int z_col, const key_info *kx,
+                      const key_info *ky, int rcf, const char *sweep_name, const char *outdir,
+                      int angles, rr_plot_figure *f, md_line *md, rr_plot_stats *st, rr_diag *d) {
     const rr_table *t = &sd->t;
     const int nx = kx->n_values, ny = ky->n_values;
     const size_t n = (size_t)nx * (size_t)ny;
@@ -465,7 +466,8 @@ static int map_figure(const rr_plot_set *style, const sweep_data *sd, int z_col,
         s->width_pt = 1.4;
     }
     if (n_fail > 0) {
-        rr_plot_panel_add(p, fax, fay, n_fail, rcf ? "non-finite or error" : "not reached in range");
+        rr_plot_panel_add(p, fax, fay, n_fail,
+                          rcf ? "non-finite or error" : "not reached in range");
         rr_plot_series *s = &p->series[p->n_series - 1];
         s->markers = 2;
         s->marker_shape = 1 + 0; /* a circle */
@@ -473,7 +475,7 @@ static int map_figure(const rr_plot_set *style, const sweep_data *sd, int z_col,
         s->width_pt = 1.2;
     }
     snprintf(f->title, sizeof f->title, "%.50s: %.70s over %.60s and %.60s", sweep_name, zl, xl,
-                 yl);
+             yl);
     snprintf(f->caption, sizeof f->caption,
              "%d cases of sweep %.60s on a %d x %d grid; the map interpolates bilinearly between "
              "the cases, in bands of half a tick of the colour bar.%s%s%s",
