@@ -12,7 +12,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "rollreplay/rr_io.h"
+#include "rollreplay/rr_scene.h"
 #include "rollreplay/rr_sim.h"
 
 /* FNV-1a 64 over the bits of every recorded channel of the model, rows in order. The labels

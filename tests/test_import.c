@@ -9,7 +9,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "rollreplay/rr_io.h"
+#include "rollreplay/rr_scene.h"
 #include "rr_test.h"
 
 static char tmpdir[512];

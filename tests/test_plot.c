@@ -7,8 +7,8 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "rollreplay/rr_io.h"
 #include "rollreplay/rr_plot.h"
+#include "rollreplay/rr_scene.h"
 #include "rr_test.h"
 
 static const char *build_path(const char *rel) {

@@ -9,8 +9,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "rollreplay/rr_io.h"
 #include "rollreplay/rr_replay.h"
+#include "rollreplay/rr_scene.h"
 #include "rr_test.h"
 
 static char outdir[1024];

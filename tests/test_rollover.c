@@ -17,8 +17,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rollreplay/rr_io.h"
 #include "rollreplay/rr_rules.h"
+#include "rollreplay/rr_scene.h"
 #include "rollreplay/rr_sim.h"
 #include "rr_test.h"
 

@@ -11,7 +11,7 @@
 #include <json-c/json.h>
 
 #include "io/io_scene_keys.h"
-#include "rollreplay/rr_io.h"
+#include "rollreplay/rr_scene.h"
 #include "rr_test.h"
 
 #define GOOD(f) rr_test_src("tests/data/good/" f)

@@ -4,7 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "rollreplay/rr_io.h"
+#include "rollreplay/rr_scene.h"
 #include "rr_test.h"
 
 static double get(const rr_tyre_params *p, const char *key) {

@@ -8,7 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "rollreplay/rr_io.h"
+#include "rollreplay/rr_scene.h"
 #include "rollreplay/rr_tyre.h"
 #include "rr_test.h"
 #include "sim/sim_internal.h"

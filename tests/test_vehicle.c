@@ -14,7 +14,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "rollreplay/rr_io.h"
+#include "rollreplay/rr_scene.h"
 #include "rollreplay/rr_sim.h"
 #include "rr_test.h"
 

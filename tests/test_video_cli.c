@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "rollreplay/rr_io.h"
+#include "rollreplay/rr_rules.h"
 #include "rr_test.h"
 
 #define TW 160

@@ -6,7 +6,7 @@
 #include <stdio.h>
 #include <time.h>
 
-#include "rollreplay/rr_io.h"
+#include "rollreplay/rr_scene.h"
 #include "rr_test.h"
 
 static const char *const files[] = {"PacejkaBook_Defaults.tir",

@@ -1,6 +1,9 @@
-/* rr_io.h - file formats at the edges: scenes (YAML via libfyaml), .tir property files,
- * trajectory CSV, run summaries (JSON via json-c), PNG (libpng), safe (atomic) writes.
- * Every call that touches a file fills a nullable rr_diag with file, line, key, expected, found.
+/* rr_io.h - the file formats that need only the trajectory contract (rr_common.h, rr_traj.h):
+ * safe (atomic) writes, locks, trajectory CSV (libcsv) and import maps (YAML via libfyaml), PNG
+ * (libpng). Target rr_io: compare, plot and video read and write files through it without the
+ * simulator. What needs the simulator's types (scenes, .tir files, sweep files, run summaries)
+ * is rr_scene.h (target rr_scene, the same folder). Every call that touches a file fills a
+ * nullable rr_diag with file, line, key, expected, found.
  */
 #ifndef RR_IO_H
 #define RR_IO_H
@@ -9,9 +12,7 @@
 #include <stdio.h>
 
 #include "rr_common.h"
-#include "rr_sim.h"
 #include "rr_traj.h"
-#include "rr_tyre.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -92,13 +93,6 @@ int rr_lock_held(const char *path, long *holder);
 /* Releases the lock (the file stays). Nullable: l; a lock not held is left alone. */
 void rr_lock_release(rr_lock *l);
 
-/* ---------------------------------------------------------------- .tir property files */
-/* Loads a TNO/ADAMS .tir file: [SECTION]s, KEY = value lines, '$' and '!' comments, {...} tables
- * skipped, quoted strings, LF or CRLF. Selects MF 5.2 or 6.1 from FITTYP (or PAC2002 format).
- * A coefficient that the chosen equations need and the file lacks is RR_EPARSE naming the key.
- * On failure p is left zeroed. */
-int rr_tir_load(const char *path, rr_tyre_params *p, rr_diag *d);
-
 /* ---------------------------------------------------------------- trajectory import maps */
 /* Trajectories from other tools (docs/import.md): an import map names, for source columns, the
  * channel, the unit and a sign flip; reader options say the delimiter, a units row under the
@@ -174,136 +168,6 @@ int rr_import_unit_scale(int ch, const char *unit, double *scale);
 /* 1 if channel ch changes sign between ISO 8855 and SAE J670 axes. */
 int rr_import_sae_flips(int ch);
 
-/* ---------------------------------------------------------------- scenes */
-#define RR_SCENE_MAX_OVERRIDES 32
-
-typedef struct rr_tyre_override {
-    char key[32];
-    double value;
-} rr_tyre_override;
-
-typedef struct rr_scene {
-    char path[512]; /* scene file as given */
-    char name[128]; /* scene name (default: file stem) */
-    char description[512];
-    char vehicle_path[512];   /* resolved vehicle file ("" if inline / default) */
-    char tyre_path[512];      /* resolved .tir path (front and rear) */
-    char tyre_path_rear[512]; /* "" = same as front */
-    int n_tyre_overrides;
-    rr_tyre_override tyre_overrides[RR_SCENE_MAX_OVERRIDES];
-    rr_model model;       /* vehicle (with tyres loaded), options, u0 */
-    rr_maneuver maneuver; /* table arrays owned by the scene */
-    rr_import_map import; /* "import:" section (rr_import_map_init defaults without one) */
-    rr_sim_opts sim;
-    char table_path[512]; /* maneuver table CSV ("" if none) */
-    /* render section (consumed by the renderer; defaults filled by the loader) */
-    struct {
-        char camera[32];       /* chase | side | top | trackside | orbit */
-        char inset_camera[32]; /* "" = no inset */
-        int width, height;
-        double fps;
-        double slowmo;
-        char body_mesh[512], wheel_mesh[512]; /* resolved paths, "" = built-in assets */
-        int msaa;                             /* 0, 2 or 4 */
-        int shadows;                          /* 0/1 */
-        int png_level;                        /* zlib level 0..9 */
-        int angles_deg;                       /* HUD/figure angle units: 1 degrees, 0 radians */
-        char mesh_axes[48];                   /* "" = guessed (rr_mesh_opts) */
-        char mesh_units[8];                   /* m, mm, cm, in (placement own) */
-        int mesh_placement;                   /* 0 fit, 1 own */
-        int mesh_max_triangles;               /* body budget, 0 = no simplification */
-        char body_color[32];                  /* "" = the default paint */
-        int wheels;                           /* 0: the body mesh has its own */
-    } render;
-} rr_scene;
-
-/* Loads a scene file; overrides ("vehicle.ks_scale=1.4") are applied after the file and before
- * validation, through the same key table. Relative paths in the scene resolve against the scene's
- * directory. Unknown keys, wrong types and out-of-range values are RR_EPARSE / RR_ERANGE with file,
- * line and key in d (an override's "file" is "--set"). Nullable: overrides when n_overrides = 0. */
-int rr_scene_load(const char *path, const char *const *overrides, int n_overrides, rr_scene *sc,
-                  rr_diag *d);
-/* Frees the maneuver table and zeroes sc. Nullable: sc. */
-void rr_scene_free(rr_scene *sc);
-/* Writes the trajectory metadata a scene decides (scene, maneuver, integrator, dt, angles from
- * render.angles; RR_TRAJ_META_KEYS). The model's own keys are rr_simulate's
- * (rr_traj_set_model_meta). Returns RR_OK or RR_ERANGE (the metadata is full). */
-int rr_scene_traj_meta(const rr_scene *sc, rr_traj *tr);
-/* RR_OK when key is a scene key that --set accepts (a leaf of the key table or
- * tyre.scaling.NAME), else RR_EPARSE with the key in d. */
-int rr_scene_key_check(const char *key, rr_diag *d);
-/* SHA-256 (64 hex chars) of a loaded scene as it will run: the program version, every key of the
- * table with its resolved value (numbers exactly, as C99 hex floats; the files the simulation
- * reads -- vehicle, front and rear .tir, steering table -- by the SHA-256 of their bytes instead of
- * their paths, so the hash does not depend on the working directory), the tyre scaling overrides,
- * then extra. Two scenes that simulate alike for every reason the loader knows have equal hashes.
- * Returns RR_OK, or RR_EIO / RR_ENOTFOUND when an input file cannot be read (d names it).
- * Nullable: extra, d. */
-int rr_scene_input_hash(const rr_scene *sc, const char *extra, char hex[65], rr_diag *d);
-/* Writes the scene format reference (docs/scene-format.md) generated from the loader's key table.
- * Returns RR_OK or RR_EIO. */
-int rr_scene_doc_write(FILE *f);
-
-/* ---------------------------------------------------------------- sweep files */
-/* A sweep file (docs/sweep.md) as read, before expansion: the base scene, the dimensions whose
- * product is the case list, an optional per-case threshold search and the metric columns. Every
- * value keeps its text as written, because it is handed to the scene loader exactly as --set
- * key=TEXT would be; ranges ({from, to, step} / {from, to, n}) are expanded here into such texts
- * (shortest exact decimal). Every key and value keeps its line for messages. */
-#define RR_SWEEP_MAX_KEYS 32
-#define RR_SWEEP_MAX_METRICS 48
-#define RR_SWEEP_KEY_LEN 128
-
-typedef enum rr_sweep_dim_kind {
-    RR_SWEEP_VARY = 0, /* one key of vary: (full factorial: one dimension per key) */
-    RR_SWEEP_ZIP,      /* zip: several keys varied together (equal-length lists) */
-    RR_SWEEP_CASES,    /* cases: explicit override maps (a key a case leaves out keeps the base) */
-    RR_SWEEP_SAMPLE    /* sample: Latin hypercube, n rows over ranges (rows made by rr_sweep) */
-} rr_sweep_dim_kind;
-
-typedef struct rr_sweep_dim {
-    rr_sweep_dim_kind kind;
-    int line; /* where the block (or the vary key) starts */
-    int nkeys;
-    char keys[RR_SWEEP_MAX_KEYS][RR_SWEEP_KEY_LEN];
-    int key_line[RR_SWEEP_MAX_KEYS];
-    int nrows;
-    char **cell;    /* nrows * nkeys value texts, row-major; NULL = not set (cases) */
-    int *cell_line; /* line of each cell */
-    /* sample only: the range of each key, n = nrows, seed */
-    double lo[RR_SWEEP_MAX_KEYS], hi[RR_SWEEP_MAX_KEYS];
-    uint64_t seed;
-} rr_sweep_dim;
-
-typedef struct rr_sweep_spec {
-    char path[512];  /* the sweep file as given */
-    char sha256[65]; /* of its bytes */
-    char name[128];  /* name: (default: file stem) */
-    char description[512];
-    char base[512]; /* base: resolved against the sweep file's directory */
-    int base_line;
-    int ndims;
-    rr_sweep_dim dims[RR_SWEEP_MAX_KEYS];
-    int has_search;
-    struct {
-        char key[RR_SWEEP_KEY_LEN];
-        double from, to, tol;
-        char criterion[48];
-        int line, key_line, criterion_line;
-    } search;
-    int nmetrics; /* 0 = the default columns */
-    char metrics[RR_SWEEP_MAX_METRICS][48];
-    int metric_line[RR_SWEEP_MAX_METRICS];
-} rr_sweep_spec;
-
-/* Loads a sweep file. Unknown keys, a key that --set does not know (rr_scene_key_check), a key
- * given twice, an empty list, step 0 or of the wrong sign, n < 1, unequal zip lists, a bad range
- * or tolerance are RR_EPARSE / RR_ERANGE with file, line and key in d. Metric and criterion names
- * are checked by rr_sweep (they are its columns). On failure sp is freed and zeroed. */
-int rr_sweep_spec_load(const char *path, rr_sweep_spec *sp, rr_diag *d);
-/* Frees the cells and zeroes sp. Nullable: sp. */
-void rr_sweep_spec_free(rr_sweep_spec *sp);
-
 /* ---------------------------------------------------------------- trajectory CSV (SPEC 6) */
 /* Writes "# key = value" metadata, a header of name_unit columns, then one row per sample with
  * %.9g values, atomically. Only present channels are written. */
@@ -325,17 +189,6 @@ int rr_traj_import(const char *path, const rr_import_map *m, rr_traj *tr, rr_imp
 /* Writes the trajectory format reference (docs/trajectory-format.md) generated from the channel
  * and metadata tables (RR_TRAJ_CHANNELS, RR_TRAJ_META_KEYS). Returns RR_OK or RR_EIO. */
 int rr_traj_doc_write(FILE *f);
-
-/* ---------------------------------------------------------------- run summary */
-/* Writes DIR/summary.json: metrics, events, per-cycle table, scene/vehicle/tyre names and SHA-256,
- * program version, integrator statistics. Atomic. */
-int rr_summary_write(const char *path, const rr_scene *sc, const rr_run_result *res, rr_diag *d);
-/* The same with one more top-level member extra_key whose value is the JSON text extra_json (a
- * sweep's "case": input hash, overrides, search). RR_EINVAL when extra_json does not parse.
- * write_flags as rr_write_atomic_ex (RR_WRITE_*). Nullable: extra_key, extra_json. */
-int rr_summary_write_extra(const char *path, const rr_scene *sc, const rr_run_result *res,
-                           const char *extra_key, const char *extra_json, unsigned write_flags,
-                           rr_diag *d);
 
 /* ---------------------------------------------------------------- results tables */
 /* A sweep's results.csv (docs/sweep.md) read back as text: "# key = value" lines before the

@@ -28,7 +28,7 @@
 #define RR_PLOT_H
 
 #include "rr_common.h"
-#include "rr_sim.h"
+#include "rr_rules.h"
 #include "rr_traj.h"
 
 #ifdef __cplusplus

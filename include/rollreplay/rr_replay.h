@@ -18,7 +18,7 @@
 #include <signal.h>
 
 #include "rollreplay/rr_common.h"
-#include "rollreplay/rr_io.h"
+#include "rollreplay/rr_scene.h"
 #include "rollreplay/rr_traj.h"
 #include "rollreplay/rr_video.h"
 #include "rollreplay/rr_view.h"

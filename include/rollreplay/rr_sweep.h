@@ -17,7 +17,7 @@
 #define RR_SWEEP_H
 
 #include "rr_common.h"
-#include "rr_io.h"
+#include "rr_scene.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -2,7 +2,7 @@
 file(GLOB RR_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
 add_executable(rollreplay ${RR_CLI_SOURCES})
 target_include_directories(rollreplay PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rollreplay PRIVATE rr_common rr_sim rr_io rr_warnings rr_sanitize)
+target_link_libraries(rollreplay PRIVATE rr_common rr_sim rr_io rr_scene rr_warnings rr_sanitize)
 foreach(lib sweep render plot compare video replay)
   if(TARGET rr_${lib})
     string(TOUPPER ${lib} LIBU)

@@ -7,8 +7,8 @@
 #include <sys/stat.h>
 
 #include "cli.h"
-#include "rollreplay/rr_io.h"
 #include "rollreplay/rr_plot.h"
+#include "rollreplay/rr_scene.h"
 
 static void figures_usage(FILE *f) {
     fprintf(

@@ -11,10 +11,10 @@
 #include <unistd.h>
 
 #include "cli.h"
-#include "rollreplay/rr_io.h"
 #include "rollreplay/rr_parse.h"
 #include "rollreplay/rr_render.h"
 #include "rollreplay/rr_replay.h"
+#include "rollreplay/rr_scene.h"
 
 #define MAX_SETS 64
 

@@ -7,7 +7,7 @@
 #include <sys/stat.h>
 
 #include "cli.h"
-#include "rollreplay/rr_io.h"
+#include "rollreplay/rr_scene.h"
 #include "rollreplay/rr_sim.h"
 
 #define MAX_SETS 64

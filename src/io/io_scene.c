@@ -19,8 +19,8 @@
 
 #include "io_import.h"
 #include "io_scene_keys.h"
-#include "rollreplay/rr_io.h"
 #include "rollreplay/rr_parse.h"
+#include "rollreplay/rr_scene.h"
 
 _Static_assert(sizeof(rr_model_kind) == sizeof(int), "enum fields are stored as int");
 _Static_assert(sizeof(rr_maneuver_kind) == sizeof(int), "enum fields are stored as int");

@@ -8,7 +8,7 @@
 #include <nettle/sha2.h>
 
 #include "io_scene_keys.h"
-#include "rollreplay/rr_io.h"
+#include "rollreplay/rr_scene.h"
 
 static void put(struct sha256_ctx *h, const char *s) {
     sha256_update(h, strlen(s), (const uint8_t *)s);

@@ -6,7 +6,7 @@
 
 #include <stddef.h>
 
-#include "rollreplay/rr_io.h"
+#include "rollreplay/rr_scene.h"
 
 typedef enum rr_ktype {
     RR_KT_NUM,     /* double, stored as value * scale */

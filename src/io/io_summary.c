@@ -10,7 +10,7 @@
 
 #include <json-c/json.h>
 
-#include "rollreplay/rr_io.h"
+#include "rollreplay/rr_scene.h"
 
 static json_object *num(double v) {
     if (!isfinite(v))

@@ -12,8 +12,8 @@
 
 #include <libfyaml.h>
 
-#include "rollreplay/rr_io.h"
 #include "rollreplay/rr_parse.h"
+#include "rollreplay/rr_scene.h"
 
 typedef struct sctx {
     rr_sweep_spec *sp;

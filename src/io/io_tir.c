@@ -25,8 +25,8 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#include "rollreplay/rr_io.h"
 #include "rollreplay/rr_parse.h"
+#include "rollreplay/rr_scene.h"
 
 #define TIR_MAX_BYTES (4L << 20)
 #define TIR_KEY_MAX 64

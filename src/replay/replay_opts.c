@@ -2,8 +2,8 @@
  * frame times. */
 #include <string.h>
 
-#include "rollreplay/rr_io.h"
 #include "rollreplay/rr_replay.h"
+#include "rollreplay/rr_scene.h"
 
 void rr_replay_opts_default(rr_replay_opts *o) {
     memset(o, 0, sizeof *o);
