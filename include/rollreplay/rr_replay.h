@@ -269,6 +269,10 @@ typedef struct rr_replay_source {
     const char *scene_sha256;       /* nullable: SHA-256 of the scene file */
     const char *const *scene_overrides; /* nullable: the scene's --set key=value overrides */
     int n_scene_overrides;
+    /* nullable: rr_scene_input_hash of the scene as run, which also covers the bytes of the files
+     * it reads (vehicle, .tir, steering table): a changed tyre file under an unchanged scene file
+     * is a changed input for --resume */
+    const char *scene_inputs_sha256;
 } rr_replay_source;
 
 typedef struct rr_replay_result {

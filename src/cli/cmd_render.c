@@ -507,8 +507,8 @@ static int write_slurm(const render_args *a, const char *outdir) {
 
 /* replays tr into outdir and prints what was written and where the time went */
 static int render_traj(rr_traj *tr, const char *traj_label, const char *traj_sha,
-                       const char *scene_name, const char *scene_sha, render_args *a,
-                       const char *outdir, const rr_replay_import *imp) {
+                       const char *scene_name, const char *scene_sha, const char *scene_inputs,
+                       render_args *a, const char *outdir, const rr_replay_import *imp) {
     if (a->slurm)
         return write_slurm(a, outdir);
     rr_cli_progress prog;
@@ -519,8 +519,8 @@ static int render_traj(rr_traj *tr, const char *traj_label, const char *traj_sha
         a->o.progress_user = &prog;
     }
     a->o.stop = &stop_signal;
-    rr_replay_source src = {traj_label, traj_sha,  scene_name, outdir,
-                            imp,        scene_sha, a->sets,    a->n_sets};
+    rr_replay_source src = {traj_label, traj_sha, scene_name, outdir,      imp,
+                            scene_sha,  a->sets,  a->n_sets,  scene_inputs};
     rr_replay_result res;
     rr_diag d;
     rr_diag_clear(&d);
@@ -627,7 +627,7 @@ int cmd_render(int argc, char **argv) {
     catch_signals();
     rr_scene *sc = NULL;
     const char *scene_name = "";
-    char scene_sha[65] = "";
+    char scene_sha[65] = "", scene_inputs[65] = "";
     rr_import_map *map = calloc(1, sizeof *map);
     rr_replay_import *imp = calloc(1, sizeof *imp);
     rc = 2;
@@ -643,6 +643,8 @@ int cmd_render(int argc, char **argv) {
             st = rr_replay_opts_apply_scene(&a.o, sc, a.given, &d);
         if (!st)
             st = rr_file_sha256(a.scene_path, scene_sha, &d);
+        if (!st)
+            st = rr_scene_input_hash(sc, NULL, scene_inputs, &d);
         if (st) {
             rr_cli_error("cannot load the scene", st, &d);
             goto done;
@@ -668,7 +670,8 @@ int cmd_render(int argc, char **argv) {
             snprintf(outdir, sizeof outdir, "%s", a.outdir);
         else
             rr_path_dirname(a.traj_path, outdir, sizeof outdir);
-        rc = render_traj(&tr, a.traj_path, sha, scene_name, scene_sha, &a, outdir, imp);
+        rc = render_traj(&tr, a.traj_path, sha, scene_name, scene_sha, scene_inputs, &a, outdir,
+                         imp);
         rr_traj_free(&tr);
     }
 done:
@@ -709,12 +712,14 @@ int cmd_run(int argc, char **argv) {
     rr_scene *sc = calloc(1, sizeof *sc);
     if (!sc)
         return 2;
-    char scene_sha[65];
+    char scene_sha[65], scene_inputs[65];
     int st = rr_scene_load(a.traj_path, a.sets, a.n_sets, sc, &d);
     if (!st)
         st = rr_replay_opts_apply_scene(&a.o, sc, a.given, &d);
     if (!st)
         st = rr_file_sha256(a.traj_path, scene_sha, &d);
+    if (!st) /* the scene as run, with its vehicle and tyre files' bytes */
+        st = rr_scene_input_hash(sc, NULL, scene_inputs, &d);
     if (st) {
         rr_cli_error("cannot load the scene", st, &d);
         rr_scene_free(sc);
@@ -729,7 +734,8 @@ int cmd_run(int argc, char **argv) {
     char tpath[1100], sha[65];
     snprintf(tpath, sizeof tpath, "%s/trajectory.csv", outdir);
     /* resuming, or one part of a split render: the trajectory already simulated is the one the
-     * frames were and are drawn from (the scene's hash in the journal catches a changed scene) */
+     * frames were and are drawn from (the scene's hashes in the journal catch a changed scene,
+     * --set or vehicle / tyre file) */
     int partial = a.o.resume || a.o.shard_count > 0 || a.o.frame_first >= 0;
     struct stat sb;
     rr_traj tr;
@@ -754,7 +760,7 @@ int cmd_run(int argc, char **argv) {
         rr_cli_error("cannot hash the trajectory", st, &d);
         rc = 2;
     } else {
-        rc = render_traj(&tr, tpath, sha, sc->name, scene_sha, &a, outdir, NULL);
+        rc = render_traj(&tr, tpath, sha, sc->name, scene_sha, scene_inputs, &a, outdir, NULL);
     }
     rr_traj_free(&tr);
     rr_scene_free(sc);

@@ -146,6 +146,9 @@ static json_object *manifest(const manifest_in *m) {
     json_object_object_add(
         root, "scene_sha256",
         json_object_new_string(m->src->scene_sha256 ? m->src->scene_sha256 : ""));
+    json_object_object_add(
+        root, "scene_inputs_sha256",
+        json_object_new_string(m->src->scene_inputs_sha256 ? m->src->scene_inputs_sha256 : ""));
     json_object *ov = json_object_new_array();
     for (int i = 0; i < m->src->n_scene_overrides; i++)
         json_object_array_add(ov, json_object_new_string(m->src->scene_overrides[i]));

@@ -155,7 +155,8 @@ cp "$tmp/changed.csv" "$T.new" && mv "$T" "$T.orig" && mv "$T.new" "$T"
 mv "$T.orig" "$T"
 
 # a changed scene: run with a scene file (absolute paths inside), then change it
-sed -e "s#file: vehicles/#file: $PWD/scenes/vehicles/#" -e "s#tyre: \.\./#tyre: $PWD/#" \
+cp assets/tyres/PacejkaBook_Defaults.tir "$tmp/tyre.tir"
+sed -e "s#file: vehicles/#file: $PWD/scenes/vehicles/#" -e "s#tyre: .*#tyre: $tmp/tyre.tir#" \
     scenes/fishhook.yaml >"$tmp/scene.yaml"
 RUN=(--size 160x96 --fps 10 --time 0:1 --no-keyframes --quiet)
 "$RR" run "$tmp/scene.yaml" -o "$tmp/run" "${RUN[@]}" --set simulation.duration_s=1.2 ||
@@ -166,6 +167,15 @@ RUN=(--size 160x96 --fps 10 --time 0:1 --no-keyframes --quiet)
     2>"$tmp/set.err"
 [ $? -eq 2 ] && grep -q 'scene_overrides' "$tmp/set.err" && ok "changed --set refused" ||
     { bad "changed --set"; cat "$tmp/set.err"; }
+# the tyre file changed under an unchanged scene file: the trajectory on disk is stale
+cp "$tmp/tyre.tir" "$tmp/tyre.orig"
+sed -i 's/^\(PDY1 *= *\)\([0-9.]*\)/\11.1/' "$tmp/tyre.tir"
+cmp -s "$tmp/tyre.tir" "$tmp/tyre.orig" && bad "test setup: PDY1 not changed"
+"$RR" run "$tmp/scene.yaml" -o "$tmp/run" "${RUN[@]}" --set simulation.duration_s=1.2 --resume \
+    2>"$tmp/tir.err"
+[ $? -eq 2 ] && grep -q 'scene_inputs_sha256' "$tmp/tir.err" && ! grep -q 'scene_sha256' "$tmp/tir.err" &&
+    ok "changed tyre file under the same scene file refused" || { bad "changed tyre file"; cat "$tmp/tir.err"; }
+cp "$tmp/tyre.orig" "$tmp/tyre.tir"
 sed -i 's/^description: .*/description: "changed"/' "$tmp/scene.yaml"
 "$RR" run "$tmp/scene.yaml" -o "$tmp/run" "${RUN[@]}" --set simulation.duration_s=1.2 --resume \
     2>"$tmp/scene.err"
