@@ -4,7 +4,10 @@
  * fingerprint of the trajectory (FNV-1a over every recorded channel's bits): a speed change that
  * leaves the results alone leaves the fingerprint alone (for one libm: the body slip angle
  * output comes from it; the hand-wheel sine is rr_fast_sin, libm-independent).
- * usage: bench_sim [runs] [tyre.tir]   (run from the source root or set RR_SOURCE_DIR) */
+ * usage: bench_sim [runs] [tyre.tir] [free|frozen|3dof]   (run from the source root or set
+ * RR_SOURCE_DIR). The model variant (default free: the 9-DOF with moving unsprung masses) is the
+ * one the speed is measured on; frozen and 3dof solve their loads by a fixed point and print the
+ * same lines, to compare the cost per step. */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -47,7 +50,13 @@ int main(int argc, char **argv) {
         root = RR_SOURCE_DIR_DEFAULT;
 #endif
     snprintf(path, sizeof path, "%s/assets/tyres/PacejkaBook_Defaults.tir", root ? root : ".");
-    const char *tyre = argc > 2 ? argv[2] : path;
+    const char *tyre = argc > 2 && strcmp(argv[2], "-") ? argv[2] : path;
+    const char *variant = argc > 3 ? argv[3] : "free";
+    if (strcmp(variant, "free") && strcmp(variant, "frozen") && strcmp(variant, "3dof")) {
+        fprintf(stderr, "bench_sim: model variant: expected free, frozen or 3dof, got '%s'\n",
+                variant);
+        return 2;
+    }
     rr_model m;
     memset(&m, 0, sizeof m);
     rr_vehicle_default(&m.veh);
@@ -61,6 +70,9 @@ int main(int argc, char **argv) {
     m.veh.tyre[1] = m.veh.tyre[0];
     m.veh.tyre_radius = m.veh.tyre[0].UNLOADED_RADIUS;
     rr_model_opts_default(&m.opts);
+    m.opts.frozen_unsprung = !strcmp(variant, "frozen");
+    if (!strcmp(variant, "3dof"))
+        m.opts.kind = RR_MODEL_3DOF;
     m.u0 = 75.0 / 3.6;
     rr_sim_opts o;
     rr_sim_opts_default(&o);
@@ -90,7 +102,10 @@ int main(int argc, char **argv) {
         best_cpu = fmin(best_cpu, cpu);
         total += el;
     }
-    printf("bench_sim: 9-DOF + MF (%s), RK4 dt = 1 ms, sine 0.46 Hz x 11, 25 s simulated\n",
+    printf("bench_sim: %s + MF (%s), RK4 dt = 1 ms, sine 0.46 Hz x 11, 25 s simulated\n",
+           !strcmp(variant, "free")     ? "9-DOF"
+           : !strcmp(variant, "frozen") ? "9-DOF frozen"
+                                        : "3-DOF",
            strrchr(tyre, '/') ? strrchr(tyre, '/') + 1 : tyre);
     printf("  runs %d, best %.2f ms, mean %.2f ms per run\n", runs, 1e3 * best, 1e3 * total / runs);
     printf("  %.0fx real time (best), %.0fx (mean)\n", 25.0 / best, 25.0 * runs / total);
@@ -99,6 +114,7 @@ int main(int argc, char **argv) {
            1e3 * best_cpu);
     printf("  %ld steps, %ld derivative evaluations, %.0f ns per evaluation\n", res->n_steps,
            res->n_derivs, 1e9 * best / (double)res->n_derivs);
+    printf("  %.0f ns per step on the thread's CPU time\n", 1e9 * best_cpu / (double)res->n_steps);
     printf("  trajectory fingerprint %016llx (%d rows)\n",
            (unsigned long long)traj_fingerprint(&tr), tr.nrows);
     free(res);

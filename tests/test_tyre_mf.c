@@ -548,6 +548,54 @@ static void test_lean_axle(void) {
     }
 }
 
+/* Both axles at once (rr_tyre_eval_axles_prep: the four wheels side by side for two lean sets)
+ * against two axle calls: the same bits, for lean and general sets, different front and rear
+ * tyres and fits, wheels off, signed zeros, and slips beyond the vector code's fast ranges (the
+ * scalar fallback). */
+static void test_axles(void) {
+    rr_tyre_params var[3];
+    var[0] = tyres[0];
+    var[1] = tyres[0];
+    rr_tyre_param_set(&var[1], "PKY7", 0.4);
+    rr_tyre_param_set(&var[1], "QDZ6", 0.002);
+    rr_tyre_param_set(&var[1], "QDZ10", 0.3);
+    rr_tyre_param_set(&var[1], "LMUY", 0.9);
+    var[1].side = -1;
+    var[2] = tyres[1 % NTYRES]; /* a fitted tyre: not lean */
+    const double slips[] = {0.0, -0.0, 1e-300, 0.013, -0.07, 0.21, -0.5, 0.9, 1.3, -2.0};
+    const double fzs[5][2] = {
+        {3800.0, 4400.0}, {0.0, 5000.0}, {2500.0, -1.0}, {0.0, 0.0}, {150.0, 11e3}};
+    long n = 0, same = 0, lean = 0;
+    for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 3; b++) {
+            rr_tyre_prep cf, cr;
+            rr_tyre_prepare(&var[a], &cf);
+            rr_tyre_prepare(&var[b], &cr);
+            rr_tyre_axles_prep ap;
+            rr_tyre_prepare_axles(&cf, &cr, &ap);
+            RR_CHECK(ap.lean == (cf.lean && cr.lean));
+            lean += ap.lean;
+            const int ns = (int)(sizeof slips / sizeof slips[0]);
+            for (int i = 0; i < ns; i++)
+                for (int j = 0; j < ns; j++)
+                    for (int l = 0; l < 5; l++) {
+                        const double al[2] = {slips[i], -0.6 * slips[j]};
+                        const double ga[2] = {0.1 * slips[j], 0.1 * slips[j]};
+                        double fz[4] = {fzs[l][0], fzs[l][1], fzs[(l + 2) % 5][1],
+                                        fzs[(l + 2) % 5][0]};
+                        rr_tyre_force f4[4], f2[4];
+                        rr_tyre_eval_axles_prep(&ap, al, ga, fz, VX, f4);
+                        rr_tyre_eval_axle_prep(&cf, al[0], ga[0], fz, VX, f2);
+                        rr_tyre_eval_axle_prep(&cr, al[1], ga[1], fz + 2, VX, f2 + 2);
+                        same += memcmp(f4, f2, sizeof f4) == 0;
+                        n++;
+                    }
+        }
+    fprintf(stderr, "  four wheels vs two axle calls: %ld of %ld bit-identical (%ld lean pairs)\n",
+            same, n, lean);
+    RR_CHECK(lean == 4 && n > 1000 && same == n);
+}
+
 int main(void) {
     RR_RUN(load_all);
     RR_RUN(test_reference_csv);
@@ -562,5 +610,6 @@ int main(void) {
     RR_RUN(test_fast_elementary);
     RR_RUN(test_fast_vs_reference);
     RR_RUN(test_lean_axle);
+    RR_RUN(test_axles);
     return RR_TEST_RESULT();
 }

@@ -167,6 +167,24 @@ void rr_tyre_eval_mounted_prep(const rr_tyre_prep *c, int vehicle_side, double a
  * bit for bit, with tan(alpha) and sin(gamma) taken once. */
 void rr_tyre_eval_axle_prep(const rr_tyre_prep *c, double alpha, double gamma, const double fz[2],
                             double vx, rr_tyre_force f[2]);
+/* Both axles of a vehicle for rr_tyre_eval_axles_prep: the two prepared sets (which must outlive
+ * it) and, when both are lean, their constants laid out per wheel (front left, front right, rear
+ * left, rear right; private to sim_tyre_mf.c). */
+#define RR_TYRE_AXLES_NK 32
+typedef struct rr_tyre_axles_prep {
+    const rr_tyre_prep *front, *rear;
+    int lean;    /* both sets lean and fast: the four wheels side by side */
+    int dr_mode; /* 0: both sets dr_lean, 1: not */
+    double k[RR_TYRE_AXLES_NK][4];
+} rr_tyre_axles_prep;
+void rr_tyre_prepare_axles(const rr_tyre_prep *front, const rr_tyre_prep *rear,
+                           rr_tyre_axles_prep *a);
+/* Both axles (front: wheels 0, 1; rear: 2, 3), each at its own alpha and gamma: the same bits as
+ * rr_tyre_eval_axle_prep(front, alpha[0], gamma[0], fz, vx, f) and (rear, alpha[1], gamma[1],
+ * fz + 2, vx, f + 2). */
+void rr_tyre_eval_axles_prep(const rr_tyre_axles_prep *a, const double alpha[2],
+                             const double gamma[2], const double fz[4], double vx,
+                             rr_tyre_force f[4]);
 
 #ifdef __cplusplus
 }

@@ -16,6 +16,7 @@ typedef struct rr_model_cache {
     double mu_sum, mu_x, mu_y; /* sum mu, sum mu x, sum mu y over the unsprung masses */
     double mu_izz;             /* sum mu (x^2 + y^2) + Izz_u: their yaw inertia about the origin */
     rr_tyre_prep tyre[2];      /* prepared front and rear tyres (point into the model) */
+    rr_tyre_axles_prep axles;  /* both, for the four wheels at once (points to tyre[]) */
     rr_segel_params segel;     /* the 3-DOF model's parameters (rr_segel_from_vehicle) */
 } rr_model_cache;
 void rr_model_cache_init(const rr_model *m, rr_model_cache *c);
@@ -41,8 +42,21 @@ void rr_link_couple(const rr_model *m, const rr_model_cache *c, double h_rc, con
 void rr_wheel_outputs(rr_outputs *out, const double delta[4], const double fz[4],
                       const double fy[4], const double mz[4], const double alpha[4],
                       const double gamma[4]);
-/* 1 if all n values are finite. */
-int rr_all_finite(const double *x, int n);
+/* 1 if all n values are finite: x * 0 is 0 for a finite x and NaN for inf or NaN, so the sums
+ * stay 0 (in any order) unless one value is not finite. Inline: it runs twice per derivative. */
+static inline int rr_all_finite(const double *x, int n) {
+    double z0 = 0.0, z1 = 0.0, z2 = 0.0, z3 = 0.0;
+    int i = 0;
+    for (; i + 3 < n; i += 4) {
+        z0 += x[i] * 0.0;
+        z1 += x[i + 1] * 0.0;
+        z2 += x[i + 2] * 0.0;
+        z3 += x[i + 3] * 0.0;
+    }
+    for (; i < n; i++)
+        z0 += x[i] * 0.0;
+    return (z0 + z1) + (z2 + z3) == 0.0;
+}
 /* The 3-DOF Segel model's derivative (sim_segel3.c). */
 int rr_segel_derivs(const rr_model *m, const rr_model_cache *c, const double s[RR_NSTATE],
                     double swa, double ds[RR_NSTATE], rr_outputs *out);

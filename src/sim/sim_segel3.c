@@ -70,6 +70,11 @@ int rr_segel_derivs(const rr_model *m, const rr_model_cache *mc, const double s[
     memcpy(fz0, mc->fz0, sizeof fz0); /* rr_static_loads */
     const double mroll = sp.k_roll * phi + sp.c_roll * p;
     const double share[2] = {sp.k_roll_front_share, 1.0 - sp.k_roll_front_share};
+    double cd[4], sd[4]; /* the steer angles' cosines and sines, the same every iteration */
+    for (int i = 0; i < 4; i++) {
+        cd[i] = cos(delta[i]);
+        sd[i] = sin(delta[i]);
+    }
     for (int it = 0; it < 4; it++) {
         for (int ax = 0; ax < 2; ax++) {
             double t = ax == 0 ? veh->tf : veh->tr;
@@ -82,8 +87,8 @@ int rr_segel_derivs(const rr_model *m, const rr_model_cache *mc, const double s[
         }
         rr_tyre_forces4(m, mc, alpha, gam, fz, fy, mz);
         for (int i = 0; i < 4; i++) {
-            fy_sv[i] = fy[i] * cos(delta[i]);
-            fx_sv[i] = -fy[i] * sin(delta[i]);
+            fy_sv[i] = fy[i] * cd[i];
+            fx_sv[i] = -fy[i] * sd[i];
         }
         if (m->opts.load_path == RR_LOAD_PAPER)
             break;

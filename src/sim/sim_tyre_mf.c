@@ -305,8 +305,17 @@ static inline void sincos_i(double x, double *sn, double *cs) { /* rr_fast_sinco
 }
 void rr_fast_sincos(double x, double *sn, double *cs) { sincos_i(x, sn, cs); }
 
+#if defined(__GNUC__)
+static int sincos4_small(const double *x, double *sn, double *cs);
+#endif
 void rr_fast_sincos_n(int n, const double *x, double *sn, double *cs) {
-    for (int i = 0; i < n; i++)
+    int i = 0;
+#if defined(__GNUC__)
+    for (; i + 3 < n; i += 4) /* four at a time where all four need no reduction */
+        if (!sincos4_small(x + i, sn + i, cs + i))
+            break;
+#endif
+    for (; i < n; i++)
         sincos_i(x[i], &sn[i], &cs[i]);
 }
 
@@ -766,14 +775,35 @@ static int axle_lean_v(const rr_tyre_prep *c, double ta, double gs, const double
 }
 #endif
 
-static void axle_lean(const rr_tyre_prep *c, double ta, double gs, const double fz[2], double vx,
-                      rr_tyre_force f[2]) {
+/* What axle_lean takes per axle before the wheel loop: tan(alpha) and sin(gamma) (0 when neither
+ * wheel is loaded, as rr_tyre_eval_axle_prep), sgn(vx), cos'alpha and the trail's cosine, which
+ * both wheels share, and the mirror of the left wheel. */
+typedef struct axle_in {
+    double ta, gs, sv, cosp, ctr, m0;
+} axle_in;
+
+static void axle_in_lean(const rr_tyre_prep *c, double alpha, double gamma, const double fz[2],
+                         double vx, axle_in *a) {
     const rr_tyre_params *p = c->p;
+    double ta = 0.0, gs = 0.0;
+    if (fz[0] > 0.0 || fz[1] > 0.0) {
+        ta = tan_i(alpha);
+        gs = sin_i(gamma);
+    }
     const double sv = sgn1(vx);
     const double vsy = ta * fabs(vx);
-    const double cosp = vx / (sqrt(vx * vx + vsy * vsy) + MF_EPS); /* 4.E6, 4.E6a */
-    const double ctr = cos_i(p->QCZ1 * atan_i(c->bt_c * (ta * sv)));
-    const double m0 = p->side >= 0 ? 1.0 : -1.0; /* mirror of the left wheel, k = 0 */
+    a->ta = ta;
+    a->gs = gs;
+    a->sv = sv;
+    a->cosp = vx / (sqrt(vx * vx + vsy * vsy) + MF_EPS); /* 4.E6, 4.E6a */
+    a->ctr = cos_i(p->QCZ1 * atan_i(c->bt_c * (ta * sv)));
+    a->m0 = p->side >= 0 ? 1.0 : -1.0; /* mirror of the left wheel, k = 0 */
+}
+
+static void axle_lean(const rr_tyre_prep *c, const axle_in *a, const double fz[2],
+                      rr_tyre_force f[2]) {
+    const rr_tyre_params *p = c->p;
+    const double ta = a->ta, gs = a->gs, sv = a->sv, cosp = a->cosp, ctr = a->ctr, m0 = a->m0;
 #if defined(__GNUC__)
     if (axle_lean_v(c, ta, gs, fz, sv, cosp, ctr, m0, f))
         return;
@@ -813,16 +843,277 @@ static void axle_lean(const rr_tyre_prep *c, double ta, double gs, const double 
     }
 }
 
+#if defined(__GNUC__)
+/* ---------------------------------------------------------------- both axles at once */
+/* axle_lean_v for the four wheels of two lean axles in the four lanes of one vector (front left,
+ * front right, rear left, rear right; each lane with its axle's constants): the same operations
+ * lane by lane, so the same bits, and the two axles' chains of divisions and polynomials run side
+ * by side instead of one after the other. Built for AVX2 where the CPU has it (a clone picked at
+ * load time), for SSE2 otherwise; IEEE double either way, no fma. */
+/* the helpers below are always inlined: no call passes a vector across an ABI boundary (GCC gives
+ * this warning at the end of the file, so it stays off from here on) */
+#pragma GCC diagnostic ignored "-Wpsabi"
+typedef double v4d __attribute__((vector_size(32)));
+/* every helper is inlined into the one function that uses them: called out of line, a default
+ * build of one would take its vectors in memory while the AVX2 clone passes them in registers */
+#define RR_V4_INLINE inline __attribute__((always_inline))
+typedef long long v4l __attribute__((vector_size(32)));
+
+static RR_V4_INLINE v4d v4splat(double x) { return (v4d){x, x, x, x}; }
+static RR_V4_INLINE v4d v4pair(double f, double r) { return (v4d){f, f, r, r}; } /* per axle */
+static RR_V4_INLINE v4d v4sel(v4l m, v4d a, v4d b) { return (v4d)(((v4l)a & m) | ((v4l)b & ~m)); }
+static RR_V4_INLINE v4d v4abs(v4d x) {
+    return (v4d)((v4l)x & (v4l){~RR_V2_SIGN, ~RR_V2_SIGN, ~RR_V2_SIGN, ~RR_V2_SIGN});
+}
+static RR_V4_INLINE v4d v4copysign(v4d r, v4d x) {
+    const v4l sb = {RR_V2_SIGN, RR_V2_SIGN, RR_V2_SIGN, RR_V2_SIGN};
+    return (v4d)(((v4l)r & ~sb) | ((v4l)x & sb));
+}
+static RR_V4_INLINE int v4all(v4l m) { /* lanes are 0 or all ones: one test, no branch per lane */
+    return ((m[0] & m[1]) & (m[2] & m[3])) != 0;
+}
+static RR_V4_INLINE v4d v4load(const double k[4]) {
+    v4d v;
+    memcpy(&v, k, sizeof v);
+    return v;
+}
+
+static RR_V4_INLINE v4d v4ksin(v4d r) {
+    v4d s = r * r;
+    return r + r * s *
+                   (v4splat(SN0) +
+                    s * (v4splat(SN1) +
+                         s * (v4splat(SN2) +
+                              s * (v4splat(SN3) + s * (v4splat(SN4) + s * v4splat(SN5))))));
+}
+static RR_V4_INLINE v4d v4kcos(v4d r) {
+    v4d s = r * r;
+    return v4splat(1.0) - v4splat(0.5) * s +
+           s * s *
+               (v4splat(CS0) +
+                s * (v4splat(CS1) +
+                     s * (v4splat(CS2) +
+                          s * (v4splat(CS3) + s * (v4splat(CS4) + s * v4splat(CS5))))));
+}
+
+/* sin_i in four lanes for |x| < pi/4 or n = +-1; 0 otherwise */
+static RR_V4_INLINE int v4sin(v4d x, v4d *out) {
+    v4d a = v4abs(x);
+    v4l small = a < v4splat(RR_PIO4_);
+    v4d y = a * v4splat(TWO_OVER_PI);
+    v4l one = (y < v4splat(1.5)) & (y >= v4splat(0.5));
+    if (!v4all(small | one))
+        return 0;
+    if (v4all(small)) { /* the usual case: one polynomial */
+        *out = v4ksin(x);
+        return 1;
+    }
+    v4d r1 = ((a - v4splat(RED_P1)) - v4splat(RED_P2)) - v4splat(RED_P3);
+    *out = v4sel(small, v4ksin(x), v4copysign(v4kcos(r1), x));
+    return 1;
+}
+
+/* cos_i in four lanes for |x| < pi/4 (kcos) or n = +-1 (-ksin(r1)); 0 otherwise */
+static RR_V4_INLINE int v4cos(v4d x, v4d *out) {
+    v4d a = v4abs(x);
+    v4l small = a < v4splat(RR_PIO4_);
+    v4d y = a * v4splat(TWO_OVER_PI);
+    v4l one = (y < v4splat(1.5)) & (y >= v4splat(0.5));
+    if (!v4all(small | one))
+        return 0;
+    if (v4all(small)) {
+        *out = v4kcos(x);
+        return 1;
+    }
+    v4d r1 = ((a - v4splat(RED_P1)) - v4splat(RED_P2)) - v4splat(RED_P3);
+    if (v4all(one)) {
+        *out = -v4ksin(r1);
+        return 1;
+    }
+    *out = v4sel(small, v4kcos(x), -v4ksin(r1));
+    return 1;
+}
+
+/* tan_i in four lanes for |x| < pi/4 (ksin / kcos); 0 otherwise */
+static RR_V4_INLINE int v4tan(v4d x, v4d *out) {
+    if (!v4all(v4abs(x) < v4splat(RR_PIO4_)))
+        return 0;
+    *out = v4ksin(x) / v4kcos(x);
+    return 1;
+}
+
+static RR_V4_INLINE v4d v4sgn1(v4d x) {
+    return v4sel(x < v4splat(0.0), v4splat(-1.0), v4splat(1.0));
+}
+static RR_V4_INLINE v4d v4guard(v4d x) { return x + v4splat(MF_EPS) * v4sgn1(x); }
+
+/* sincos_i of four values all below pi/4 in magnitude (ksin and kcos, as sincos_i takes them);
+ * 0, with nothing written, when one is not */
+#if defined(__x86_64__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+static int
+sincos4_small(const double *x, double *sn, double *cs) {
+    v4d v = v4load(x);
+    if (!v4all(v4abs(v) < v4splat(RR_PIO4_)))
+        return 0;
+    const v4d s = v4ksin(v), c = v4kcos(v);
+    memcpy(sn, &s, sizeof s);
+    memcpy(cs, &c, sizeof c);
+    return 1;
+}
+
+/* the per-wheel constants of rr_tyre_axles_prep.k, in this order */
+enum {
+    AK_M,
+    AK_BT_C,
+    AK_QCZ1,
+    AK_FZ0P,
+    AK_KDEN0,
+    AK_KYA_C,
+    AK_PKY6,
+    AK_PKY7,
+    AK_KYG0_C,
+    AK_PDY1,
+    AK_PDY2,
+    AK_MU_P,
+    AK_LMUY,
+    AK_CY,
+    AK_QDZ1,
+    AK_DT_C,
+    AK_DR_A0,
+    AK_QDZ8_P,
+    AK_LKZC,
+    AK_QDZ6,
+    AK_QDZ7,
+    AK_LRES,
+    AK_QDZ8,
+    AK_QDZ9,
+    AK_DR_P,
+    AK_QDZ10,
+    AK_QDZ11,
+    AK_R0,
+    AK_BR_C,
+    AK_DR_LEAN,
+    AK_COUNT
+};
+_Static_assert(AK_COUNT <= RR_TYRE_AXLES_NK, "rr_tyre_axles_prep.k is too small");
+
+/* atan_i's table, flattened: atan_flat[2 k + inv] = atan_t[k][inv] */
+static const double (*const atan_flat)[2] = &atan_t[0][0];
+
+/* atan_i in four lanes; 0 when a lane is outside |x| < 2^60 (or NaN). k = (int)(8 t + 0.5) is
+ * taken in the vector: y rounded to an integer r by adding and subtracting 2^52 (exact for
+ * 0 <= y < 2^52), minus 1 where that rounded up, is y truncated. */
+static RR_V4_INLINE int v4atan_k(v4d x, v4d *out) {
+    v4d a = v4abs(x);
+    if (!v4all(a < v4splat(0x1p60)))
+        return 0;
+    v4l inv = a > v4splat(1.0);
+    v4d t = v4sel(inv, v4splat(1.0) / a, a);
+    v4d y = v4splat(8.0) * t + v4splat(0.5);
+    v4d rn = (y + v4splat(0x1p52)) - v4splat(0x1p52);
+    v4d kd = rn - v4sel(rn > y, v4splat(1.0), v4splat(0.0));
+    v4d c = v4splat(0.125) * kd;
+    v4d u = v4sel(inv, c - t, t - c) / (v4splat(1.0) + t * c);
+    v4d s = u * u;
+    v4d tail =
+        u + u * s *
+                (v4splat(AT0) +
+                 s * (v4splat(AT1) + s * (v4splat(AT2) + s * (v4splat(AT3) + s * v4splat(AT4)))));
+    typedef int v4i __attribute__((vector_size(16)));
+    v4i j =
+        __builtin_convertvector(v4splat(2.0) * kd + v4sel(inv, v4splat(1.0), v4splat(0.0)), v4i);
+    v4d hi = {atan_flat[j[0]][0], atan_flat[j[1]][0], atan_flat[j[2]][0], atan_flat[j[3]][0]};
+    v4d lo = {atan_flat[j[0]][1], atan_flat[j[1]][1], atan_flat[j[2]][1], atan_flat[j[3]][1]};
+    *out = v4copysign(hi + (lo + tail), x);
+    return 1;
+}
+
+#if defined(__x86_64__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+static int
+axles_lean_v4(const rr_tyre_axles_prep *ap, const double alpha[2], const double gamma[2],
+              const double fz[4], double vx, rr_tyre_force f[4]) {
+#define K_(name) v4load(ap->k[AK_##name]) /* a constant of each wheel */
+    const v4d fzk = {fz[0], fz[1], fz[2], fz[3]};
+    const v4l loaded = fzk > v4splat(0.0);
+    /* axle_in_lean in every lane (both lanes of an axle take the same values) */
+    const int lf = fz[0] > 0.0 || fz[1] > 0.0, lr = fz[2] > 0.0 || fz[3] > 0.0;
+    const v4l axle_loaded = {lf ? -1 : 0, lf ? -1 : 0, lr ? -1 : 0, lr ? -1 : 0};
+    v4d tan_a, sin_g;
+    if (!v4tan(v4pair(alpha[0], alpha[1]), &tan_a) || !v4sin(v4pair(gamma[0], gamma[1]), &sin_g))
+        return 0;
+    const v4d ta = v4sel(axle_loaded, tan_a, v4splat(0.0));
+    const v4d gs = v4sel(axle_loaded, sin_g, v4splat(0.0));
+    const v4d svv = v4splat(sgn1(vx));
+    const v4d vsy = ta * v4splat(fabs(vx));
+    const v4d vc2 = v4splat(vx * vx) + vsy * vsy;
+    const v4d cosp = v4splat(vx) / ((v4d){sqrt(vc2[0]), sqrt(vc2[1]), sqrt(vc2[2]), sqrt(vc2[3])} +
+                                    v4splat(MF_EPS)); /* 4.E6, 4.E6a */
+    v4d at_t, ctr;
+    if (!v4atan_k(K_(BT_C) * (ta * svv), &at_t) || !v4cos(K_(QCZ1) * at_t, &ctr))
+        return 0;
+    /* axle_lean_v's wheel loop */
+    const v4d m = K_(M);
+    const v4d astar = (m * ta) * svv, gsk = m * gs;
+    const v4d fz0p = K_(FZ0P);
+    const v4d dfz = (fzk - fz0p) / fz0p;
+    const v4d x = fzk / K_(KDEN0);
+    if (!v4all((v4abs(x) < v4splat(1e150)) | ~loaded))
+        return 0;
+    const v4d shape = v4splat(2.0) * x / (v4splat(1.0) + x * x);
+    const v4d kya = K_(KYA_C) * shape;
+    const v4d kyg0 = fzk * (K_(PKY6) + K_(PKY7) * dfz) * K_(KYG0_C);
+    const v4d shy = kyg0 * gsk / v4guard(kya);
+    const v4d ay = astar + shy;
+    const v4d dy = (K_(PDY1) + K_(PDY2) * dfz) * K_(MU_P) * K_(LMUY) * fzk;
+    const v4d cy = K_(CY);
+    const v4d by = kya / v4guard(cy * dy);
+    v4d at1, at0, s1, s0;
+    if (!v4atan_k(by * ay, &at1) || !v4sin(cy * at1, &s1) || !v4atan_k(by * astar, &at0) ||
+        !v4sin(cy * at0, &s0))
+        return 0;
+    const v4d fy = dy * s1 + v4splat(0.0);
+    const v4d fy0 = v4sel(gsk != v4splat(0.0), dy * s0 + v4splat(0.0), fy);
+    const v4d t0 = K_(QDZ1) * fzk * K_(DT_C) * svv * ctr * cosp;
+    v4d drb;
+    const v4d drl = K_(DR_A0) + K_(QDZ8_P) * gsk * K_(LKZC);
+    if (ap->dr_mode == 0) { /* both sets dr_lean */
+        drb = drl;
+    } else {
+        const v4d drg =
+            (K_(QDZ6) + K_(QDZ7) * dfz) * K_(LRES) +
+            ((K_(QDZ8) + K_(QDZ9) * dfz) * K_(DR_P) + (K_(QDZ10) + K_(QDZ11) * dfz) * v4abs(gsk)) *
+                gsk * K_(LKZC);
+        drb = v4sel((v4l)K_(DR_LEAN), drl, drg);
+    }
+    const v4d dr = fzk * K_(R0) * drb * K_(LMUY) * svv * cosp;
+    const v4d brar = K_(BR_C) * ay;
+    const v4d q = v4splat(1.0) + brar * brar;
+    const v4d rs = v4splat(1.0) / (v4d){sqrt(q[0]), sqrt(q[1]), sqrt(q[2]), sqrt(q[3])};
+    const v4d mz = -t0 * fy0 + dr * rs;
+#undef K_
+    /* no load: zero forces (mirrored zeros, as the scalar loop) */
+    const v4d zero = v4splat(0.0) * m;
+    const v4d fyo = v4sel(loaded, fy * m, zero), mzo = v4sel(loaded, mz * m, zero);
+    for (int k = 0; k < 4; k++) {
+        f[k].fx = 0.0;
+        f[k].fy = fyo[k];
+        f[k].mz = mzo[k];
+    }
+    return 1;
+}
+#endif
+
 void rr_tyre_eval_axle_prep(const rr_tyre_prep *c, double alpha, double gamma, const double fz[2],
                             double vx, rr_tyre_force f[2]) {
     RR_ASSERT(c && c->p && fz && f);
     if (c->lean && c->fast) {
-        double ta = 0.0, gs = 0.0;
-        if (fz[0] > 0.0 || fz[1] > 0.0) {
-            ta = tan_i(alpha);
-            gs = sin_i(gamma);
-        }
-        axle_lean(c, ta, gs, fz, vx, f);
+        axle_in a;
+        axle_in_lean(c, alpha, gamma, fz, vx, &a);
+        axle_lean(c, &a, fz, f);
         return;
     }
     /* tan and sin are odd (exactly, libm's and the fast ones), so the mirrored wheel's
@@ -839,6 +1130,60 @@ void rr_tyre_eval_axle_prep(const rr_tyre_prep *c, double alpha, double gamma, c
         f[k].fy *= m;
         f[k].mz *= m;
     }
+}
+
+void rr_tyre_prepare_axles(const rr_tyre_prep *front, const rr_tyre_prep *rear,
+                           rr_tyre_axles_prep *a) {
+    RR_ASSERT(front && front->p && rear && rear->p && a);
+    memset(a, 0, sizeof *a);
+    a->front = front;
+    a->rear = rear;
+    a->lean = front->lean && front->fast && rear->lean && rear->fast;
+    if (!a->lean)
+        return;
+    a->dr_mode = front->dr_lean && rear->dr_lean ? 0 : 1;
+    const rr_tyre_prep *c[2] = {front, rear};
+    for (int w = 0; w < 4; w++) {
+        const rr_tyre_prep *ck = c[w >> 1];
+        const rr_tyre_params *p = ck->p;
+        const double m0 = p->side >= 0 ? 1.0 : -1.0; /* mirror of the left wheel */
+        const double v[AK_COUNT] = {
+            [AK_M] = (w & 1) ? -m0 : m0,  [AK_BT_C] = ck->bt_c,   [AK_QCZ1] = p->QCZ1,
+            [AK_FZ0P] = ck->fz0p,         [AK_KDEN0] = ck->kden0, [AK_KYA_C] = ck->kya_c,
+            [AK_PKY6] = p->PKY6,          [AK_PKY7] = p->PKY7,    [AK_KYG0_C] = ck->kyg0_c,
+            [AK_PDY1] = p->PDY1,          [AK_PDY2] = p->PDY2,    [AK_MU_P] = ck->mu_p,
+            [AK_LMUY] = p->LMUY,          [AK_CY] = ck->cy,       [AK_QDZ1] = p->QDZ1,
+            [AK_DT_C] = ck->dt_c,         [AK_DR_A0] = ck->dr_a0, [AK_QDZ8_P] = ck->qdz8_p,
+            [AK_LKZC] = p->LKZC,          [AK_QDZ6] = p->QDZ6,    [AK_QDZ7] = p->QDZ7,
+            [AK_LRES] = p->LRES,          [AK_QDZ8] = p->QDZ8,    [AK_QDZ9] = p->QDZ9,
+            [AK_DR_P] = ck->dr_p,         [AK_QDZ10] = p->QDZ10,  [AK_QDZ11] = p->QDZ11,
+            [AK_R0] = p->UNLOADED_RADIUS, [AK_BR_C] = ck->br_c,   [AK_DR_LEAN] = 0.0,
+        };
+        for (int k = 0; k < AK_COUNT; k++)
+            a->k[k][w] = v[k];
+        const long long all = ck->dr_lean ? -1 : 0; /* a lane mask, all bits or none */
+        memcpy(&a->k[AK_DR_LEAN][w], &all, sizeof all);
+    }
+}
+
+void rr_tyre_eval_axles_prep(const rr_tyre_axles_prep *a, const double alpha[2],
+                             const double gamma[2], const double fz[4], double vx,
+                             rr_tyre_force f[4]) {
+    RR_ASSERT(a && a->front && a->rear && alpha && gamma && fz && f);
+    if (a->lean) {
+#if defined(__GNUC__)
+        if (axles_lean_v4(a, alpha, gamma, fz, vx, f))
+            return;
+#endif
+        axle_in in[2];
+        axle_in_lean(a->front, alpha[0], gamma[0], fz, vx, &in[0]);
+        axle_in_lean(a->rear, alpha[1], gamma[1], fz + 2, vx, &in[1]);
+        axle_lean(a->front, &in[0], fz, f);
+        axle_lean(a->rear, &in[1], fz + 2, f + 2);
+        return;
+    }
+    rr_tyre_eval_axle_prep(a->front, alpha[0], gamma[0], fz, vx, f);
+    rr_tyre_eval_axle_prep(a->rear, alpha[1], gamma[1], fz + 2, vx, f + 2);
 }
 
 void rr_tyre_eval_mounted(const rr_tyre_params *p, int vehicle_side, double alpha, double gamma,

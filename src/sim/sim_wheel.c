@@ -39,6 +39,7 @@ void rr_model_cache_init(const rr_model *m, rr_model_cache *c) {
     }
     rr_tyre_prepare(&veh->tyre[0], &c->tyre[0]);
     rr_tyre_prepare(&veh->tyre[1], &c->tyre[1]);
+    rr_tyre_prepare_axles(&c->tyre[0], &c->tyre[1], &c->axles);
     rr_segel_from_vehicle(veh, &c->segel);
 }
 
@@ -91,6 +92,17 @@ double rr_slip_angle(const rr_model *m, double v, double r, double xi, double yi
  * tan(alpha) and sin(gamma) taken once. */
 void rr_tyre_forces4(const rr_model *m, const rr_model_cache *c, const double alpha[4],
                      const double gamma[4], const double fz[4], double fy[4], double mz[4]) {
+    if (alpha[0] == alpha[1] && gamma[0] == gamma[1] && alpha[2] == alpha[3] &&
+        gamma[2] == gamma[3]) { /* both axles as pairs, evaluated side by side */
+        const double al[2] = {alpha[0], alpha[2]}, ga[2] = {gamma[0], gamma[2]};
+        rr_tyre_force f[4];
+        rr_tyre_eval_axles_prep(&c->axles, al, ga, fz, m->u0, f);
+        for (int i = 0; i < 4; i++) {
+            fy[i] = f[i].fy;
+            mz[i] = m->opts.aligning_moment ? f[i].mz : 0.0;
+        }
+        return;
+    }
     for (int ax = 0; ax < 2; ax++) {
         const int l = 2 * ax, rgt = 2 * ax + 1;
         rr_tyre_force f[2];
@@ -144,17 +156,4 @@ void rr_wheel_outputs(rr_outputs *out, const double delta[4], const double fz[4]
     out->ltr_r = (rl + rr) > 0 ? (rr - rl) / (rl + rr) : 0.0;
     double L = fl + rl, R = fr + rr;
     out->ltr = (L + R) > 0 ? (R - L) / (L + R) : 0.0;
-}
-
-int rr_all_finite(const double *x, int n) {
-    /* stays 0 while every x[i] is finite; inf or NaN make it NaN (two sums: independent) */
-    double z0 = 0.0, z1 = 0.0;
-    int i = 0;
-    for (; i + 1 < n; i += 2) {
-        z0 += x[i] * 0.0;
-        z1 += x[i + 1] * 0.0;
-    }
-    if (i < n)
-        z0 += x[i] * 0.0;
-    return z0 + z1 == 0.0;
 }
