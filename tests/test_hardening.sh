@@ -5,6 +5,7 @@
 # usage: test_hardening.sh ROLLREPLAY_BINARY   (run from the source root)
 set -u
 RR="$1"
+case "$RR" in /*) ;; *) RR="$PWD/$RR" ;; esac
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail=0
@@ -54,11 +55,64 @@ check "--size with junk" 2 "$RR" render tests/data/good/traj_partial_crlf.csv -o
 expect_err "--size: expected WxH"
 check "--size overflowing int" 2 "$RR" render tests/data/good/traj_partial_crlf.csv -o "$tmp/s" --size 4294967312x16
 expect_err "--size: expected WxH"
+check "render.size overflowing int" 2 "$RR" run "$SCENE" -o "$tmp/s" --set render.size=4294967312x16
+expect_err "render.size: expected even width and height from 16 to 8192, got 4294967312x16"
 
 # infinite trajectory values: an error naming file, line and column ("nan" is the trajectory's
 # "not defined here", written after a tip-over)
 check "inf in a trajectory" 2 "$RR" render tests/data/bad/traj/inf_roll.csv -o "$tmp/n" --size 64x48
 expect_err "inf_roll.csv:4: ay_mps2: expected a finite number, got \"inf\": column 3"
+
+# budgets, checked before any work: the 1e12-second two-row trajectory is refused at once, and
+# nothing is drawn or created
+check "1e12 s trajectory refused before drawing" 2 "$RR" render tests/data/bad/traj/far_future.csv \
+    -o "$tmp/ff" --size 64x48 --quiet
+expect_err "far_future.csv: t = 0..1e\+12 s at 30 fps \(slow motion 1\) would draw 30000000000001 frames, more than the budget of 100000 frames per render"
+expect_err "--max-frames N raises it"
+[ -e "$tmp/ff/frames" ] && { echo "FAIL: the refused render created $tmp/ff/frames"; fail=1; }
+printf 't_s,phi_rad\n0,0\n0.1,0.01\n0.2,0.02\n' > "$tmp/three.csv"
+check "--max-frames lowers the bound" 2 "$RR" render "$tmp/three.csv" -o "$tmp/mf" --size 64x48 \
+    --quiet --max-frames 3
+expect_err "would draw [0-9]+ frames, more than the budget of 3 frames"
+check "--max-frames junk" 2 "$RR" render tests/data/good/traj_partial_crlf.csv -o "$tmp/mf" --max-frames 1e9
+expect_err "--max-frames: expected a whole number"
+check "8192x8192 frame refused" 2 "$RR" render tests/data/good/traj_partial_crlf.csv -o "$tmp/px" \
+    --size 8192x8192 --quiet
+expect_err "a frame of 8192x8192 is 67108864 pixels, more than the budget of 16777216 pixels per frame \(--max-pixels N raises it\)"
+check "render memory estimate refused" 2 "$RR" render tests/data/good/traj_partial_crlf.csv \
+    -o "$tmp/px" --size 4096x4096 --quiet --max-memory 256M
+expect_err "the render is estimated to take [0-9.]+ MiB of memory \(frames of 4096x4096 with 4-sample antialiasing\), more than the budget of 256 MiB"
+[ -e "$tmp/px" ] && { echo "FAIL: the refused render created $tmp/px"; fail=1; }
+check "--max-rows" 2 "$RR" render "$tmp/three.csv" -o "$tmp/rows" --size 64x48 --quiet --max-rows 2
+expect_err "three.csv:4: more than 2 data rows, the budget for one trajectory \(--max-rows N raises it\)"
+# a legal hour at dt = output_dt = 1e-5 s: 360 million samples, 160 GB, refused up front
+check "simulation samples refused" 2 "$RR" simulate "$SCENE" -o "$tmp/big" --quiet \
+    --set simulation.duration_s=3600 --set simulation.dt_s=1e-5 --set simulation.output_dt_s=1e-5
+expect_err "fishhook.yaml: the run would write 360000001 output samples \(duration_s / output_dt_s \+ 1\), more than the budget of 5000000"
+check "simulation memory estimate refused with the number" 2 "$RR" simulate "$SCENE" -o "$tmp/big" \
+    --quiet --max-samples 400000000 \
+    --set simulation.duration_s=3600 --set simulation.dt_s=1e-5 --set simulation.output_dt_s=1e-5
+expect_err "fishhook.yaml is estimated to take 161 GiB of memory \(360000001 samples of 60 channels\), more than the budget of 4.00 GiB"
+[ -e "$tmp/big" ] && { echo "FAIL: the refused simulation created $tmp/big"; fail=1; }
+check "run: the simulation budget too" 2 "$RR" run "$SCENE" -o "$tmp/big" --quiet --max-samples 10
+expect_err "more than the budget of 10;"
+
+# a header-only trajectory says so
+printf 't_s,phi_rad\n' > "$tmp/header_only.csv"
+check "header-only trajectory" 2 "$RR" render "$tmp/header_only.csv" -o "$tmp/ho" --size 64x48 --quiet
+expect_err "header_only.csv:1: expected at least one data row after the header, got end of file: a header only, no samples"
+refute_err "invalid argument"
+
+# the default output directory never leaves out/: a scene file named "...yaml" without name:
+mkdir -p "$tmp/cwd"
+printf 'tyre: %s/assets/tyres/PacejkaBook_Defaults.tir\n' "$PWD" > "$tmp/cwd/...yaml"
+( cd "$tmp/cwd" && timeout 20 "$RR" simulate ...yaml --quiet --set simulation.duration_s=0.2 ) \
+    >"$tmp/out" 2>"$tmp/err" || { echo "FAIL: simulate ...yaml"; cat "$tmp/err"; fail=1; }
+if [ -e "$tmp/cwd/trajectory.csv" ] || [ ! -e "$tmp/cwd/out/__/trajectory.csv" ]; then
+    echo "FAIL: ...yaml wrote outside out/:"; find "$tmp/cwd" | head; fail=1
+else
+    echo "ok   ...yaml stays inside out/ (out/__)"
+fi
 
 echo "---"
 [ "$fail" -eq 0 ] && echo "all hardening checks passed"

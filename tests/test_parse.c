@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "rollreplay/rr_budget.h"
 #include "rollreplay/rr_parse.h"
 #include "rr_test.h"
 
@@ -102,7 +103,45 @@ static void test_size(void) {
     RR_CHECK(rr_parse_size("160 x 90", 16, 8192, &w, &h) == RR_EPARSE);
 }
 
+/* the budgets (rr_budget.h): sizes with suffixes, and each check's bound and option named */
+static void test_budget(void) {
+    double b = 0;
+    RR_CHECK(rr_budget_parse_bytes("4G", &b) == RR_OK && b == 4.0 * 1073741824.0);
+    RR_CHECK(rr_budget_parse_bytes("512M", &b) == RR_OK && b == 512.0 * 1048576.0);
+    RR_CHECK(rr_budget_parse_bytes("1.5GiB", &b) == RR_OK && b == 1.5 * 1073741824.0);
+    RR_CHECK(rr_budget_parse_bytes("3000", &b) == RR_OK && b == 3000.0);
+    RR_CHECK(rr_budget_parse_bytes("4Gx", &b) == RR_EPARSE);
+    RR_CHECK(rr_budget_parse_bytes("0", &b) == RR_ERANGE);
+    RR_CHECK(rr_budget_parse_bytes("inf", &b) != RR_OK);
+    RR_CHECK(rr_budget_parse_bytes("", &b) == RR_EPARSE);
+    char t[32];
+    rr_budget_bytes_text(3.5 * 1073741824.0, t, sizeof t);
+    RR_CHECK_MSG(!strcmp(t, "3.50 GiB"), "%s", t);
+    rr_budget bu;
+    rr_budget_default(&bu);
+    rr_diag d;
+    rr_diag_clear(&d);
+    RR_CHECK(rr_budget_check_frames(&bu, RR_BUDGET_FRAMES, NULL, &d) == RR_OK);
+    RR_CHECK(rr_budget_check_frames(&bu, 30000000000001LL, NULL, &d) == RR_ERANGE);
+    RR_CHECK_MSG(strstr(d.msg, "30000000000001 frames") && strstr(d.msg, "--max-frames"), "%s",
+                 d.msg);
+    RR_CHECK(rr_budget_check_pixels(&bu, 4096, 4096, &d) == RR_OK);
+    RR_CHECK(rr_budget_check_pixels(&bu, 8192, 8192, &d) == RR_ERANGE);
+    RR_CHECK(strstr(d.msg, "67108864 pixels") && strstr(d.msg, "--max-pixels"));
+    RR_CHECK(rr_budget_check_rows(&bu, RR_BUDGET_ROWS + 1, "t.csv", 9, &d) == RR_ERANGE);
+    RR_CHECK(!strcmp(d.file, "t.csv") && d.line == 9 && strstr(d.msg, "--max-rows"));
+    RR_CHECK(rr_budget_check_samples(&bu, 360000001LL, "s.yaml", &d) == RR_ERANGE);
+    RR_CHECK(strstr(d.msg, "360000001 output samples") && strstr(d.msg, "--max-samples"));
+    RR_CHECK(rr_budget_check_memory(&bu, 160e9, "s.yaml", "x", &d) == RR_ERANGE);
+    RR_CHECK_MSG(strstr(d.msg, "149 GiB") && strstr(d.msg, "4.00 GiB") &&
+                     strstr(d.msg, "--max-memory"),
+                 "%s", d.msg);
+    bu.max_memory = 200e9;
+    RR_CHECK(rr_budget_check_memory(&bu, 160e9, "s.yaml", "x", &d) == RR_OK);
+}
+
 int main(void) {
+    RR_RUN(test_budget);
     RR_RUN(test_utf8);
     RR_RUN(test_double);
     RR_RUN(test_long);

@@ -128,6 +128,7 @@ typedef struct rr_import_map {
     int sae;        /* 1: the source uses SAE J670 axes */
     char tool[128]; /* what the map is for ("CarSim ...") or "" */
     char origin[300];
+    long max_rows; /* data rows read at most (rr_budget.h; 0: RR_BUDGET_ROWS); more: RR_ERANGE */
 } rr_import_map;
 
 /* What a read took from the file, for messages and frames.json. */

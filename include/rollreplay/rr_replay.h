@@ -17,6 +17,7 @@
 
 #include <signal.h>
 
+#include "rollreplay/rr_budget.h"
 #include "rollreplay/rr_common.h"
 #include "rollreplay/rr_scene.h"
 #include "rollreplay/rr_traj.h"
@@ -123,9 +124,19 @@ typedef struct rr_replay_opts {
     const volatile sig_atomic_t *stop; /* nullable: once *stop is nonzero the replay finishes
                                         * the frame being written, stops the video and returns
                                         * RR_EINTERRUPTED (rr_replay_render) */
+    rr_budget budget; /* frames, pixels and memory checked before anything is drawn (defaults:
+                       * rr_budget_default) */
 } rr_replay_opts;
 
 void rr_replay_opts_default(rr_replay_opts *o);
+
+/* Bytes a render of w x h frames with msaa samples is estimated to take (the renderer's colour,
+ * depth and multisample buffers, the writer's two images, the GL driver's fixed part): measured
+ * as max RSS of 1024^2 and 2048^2 renders with llvmpipe, 128 MiB + (24 + 7 msaa) bytes a pixel. */
+double rr_replay_memory_estimate(int w, int h, int msaa);
+/* The budget checks of a render of count frames of w x h (rr_budget.h): RR_OK or RR_ERANGE
+ * (d says which bound, with the numbers). Nullable: d. */
+int rr_replay_budget_check(const rr_replay_opts *o, int w, int h, long long count, rr_diag *d);
 
 /* Which settings the caller gave explicitly (they win over the scene's render section). */
 enum {

@@ -70,6 +70,11 @@ typedef struct rr_scene {
     } render;
 } rr_scene;
 
+/* The name a scene or sweep file without name: gets, used for the default output directory
+ * out/NAME: the file's stem with every character outside A-Z a-z 0-9 _ . - made '_', and the dots
+ * too where they would leave out/ ("...yaml" gives "__", "." "_"), "scene" when nothing is left. */
+void rr_default_name(const char *path, char *out, size_t n);
+
 /* Loads a scene file; overrides ("vehicle.ks_scale=1.4") are applied after the file and before
  * validation, through the same key table. Relative paths in the scene resolve against the scene's
  * directory. Unknown keys, wrong types and out-of-range values are RR_EPARSE / RR_ERANGE with file,

@@ -217,6 +217,12 @@ typedef struct rr_sim_opts {
 } rr_sim_opts;
 void rr_sim_opts_default(rr_sim_opts *o);
 
+/* What a run of o will write and hold, known before it starts (the budget check of rr_budget.h):
+ * the output samples (trajectory rows: duration / output_dt + 1, the count rr_simulate reserves)
+ * and the estimated bytes of the trajectory it fills (every channel, one double each, plus the
+ * integrator's fixed part). Nullable: samples. */
+double rr_sim_memory_estimate(const rr_sim_opts *o, long long *samples);
+
 /* Advances st by h with classic RK4 at constant input over each stage's own time (the maneuver is
  * evaluated at every stage time). All or nothing: on RR_ENONFINITE st is unchanged. */
 int rr_step_rk4(const rr_model *m, const rr_maneuver *man, rr_state *st, double h);

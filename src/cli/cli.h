@@ -32,8 +32,9 @@ int cmd_grid(int argc, char **argv);
  * Returns an exit status (0 or 2). */
 struct rr_scene;
 struct rr_traj;
+struct rr_budget;
 int rr_cli_simulate_scene(const struct rr_scene *sc, const char *outdir, int force,
-                          struct rr_traj *traj, int quiet);
+                          const struct rr_budget *budget, struct rr_traj *traj, int quiet);
 /* Default output directory for a scene: out/<scene name>. */
 void rr_cli_default_outdir(const struct rr_scene *sc, char *buf, size_t n);
 
@@ -59,5 +60,20 @@ int rr_cli_parse_num(const char *s, double *out);
 int rr_cli_parse_int(const char *s, int lo, int hi, int *out);
 int rr_cli_parse_time_range(const char *s, double *ta, double *tb);
 int rr_cli_bad_value(const char *cmd, const char *opt, const char *val, const char *expected);
+
+/* The budget options (rr_budget.h) a command takes: --max-frames, --max-pixels, --max-rows,
+ * --max-samples, --max-memory, each allowed where its bit is in which. argv[*i] is the option;
+ * its value is argv[*i + 1] (then *i is advanced). Returns -1 when argv[*i] is none of them, 0
+ * when it was taken, else the exit status 2 (message printed). */
+enum {
+    RR_CLI_BUDGET_FRAMES = 1,
+    RR_CLI_BUDGET_PIXELS = 2,
+    RR_CLI_BUDGET_ROWS = 4,
+    RR_CLI_BUDGET_SAMPLES = 8,
+    RR_CLI_BUDGET_MEMORY = 16
+};
+int rr_cli_budget_option(int argc, char **argv, int *i, unsigned which, struct rr_budget *b);
+/* The --help lines of those options. */
+void rr_cli_budget_usage(FILE *f, unsigned which);
 
 #endif

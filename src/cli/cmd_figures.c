@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 
 #include "cli.h"
+#include "rollreplay/rr_budget.h"
 #include "rollreplay/rr_plot.h"
 #include "rollreplay/rr_scene.h"
 
@@ -146,7 +147,9 @@ static int simulate_scenes(const rr_plot_set *s, int quiet) {
         rr_cli_default_outdir(sc, dir, sizeof dir);
         rr_traj traj;
         rr_traj_init_empty(&traj);
-        status = rr_cli_simulate_scene(sc, dir, 1, &traj, 1);
+        rr_budget budget;
+        rr_budget_default(&budget);
+        status = rr_cli_simulate_scene(sc, dir, 1, &budget, &traj, 1);
         rr_traj_free(&traj);
         rr_scene_free(sc);
         if (!quiet && status == 0)

@@ -52,6 +52,7 @@ static void usage(FILE *f) {
                "  --independent-scales  each tile scales its own strip chart and gauge (default:\n"
                "                      one scale for all, so equal values look equal)\n"
                "  --quiet             no progress lines\n");
+    rr_cli_budget_usage(f, RR_CLI_BUDGET_FRAMES | RR_CLI_BUDGET_PIXELS | RR_CLI_BUDGET_MEMORY);
 }
 
 static int parse_args(int argc, char **argv, grid_args *a) {
@@ -64,6 +65,14 @@ static int parse_args(int argc, char **argv, grid_args *a) {
     ro->keyframes = 0;
     for (int i = 1; i < argc; i++) {
         const char *o = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+        int bo = rr_cli_budget_option(
+            argc, argv, &i, RR_CLI_BUDGET_FRAMES | RR_CLI_BUDGET_PIXELS | RR_CLI_BUDGET_MEMORY,
+            &ro->budget);
+        if (bo >= 0) {
+            if (bo)
+                return bo;
+            continue;
+        }
 #define NEED()                                                                                     \
     do {                                                                                           \
         if (!v)                                                                                    \

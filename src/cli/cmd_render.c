@@ -88,9 +88,11 @@ static void usage_options(FILE *f) {
             "  --submit            with --slurm: submit them (sbatch)\n"
             "  --partition P       with --slurm: the Slurm partition of both jobs\n"
             "  --time-limit T      with --slurm: each job's Slurm time limit (e.g. 00:30:00)\n"
-            "  --quiet             no progress lines\n"
-            "Ctrl-C (SIGINT) or SIGTERM finishes the frame being written, stops ffmpeg,\n"
-            "removes temporary files and exits 130 / 143; --resume continues from there.\n");
+            "  --quiet             no progress lines\n");
+    rr_cli_budget_usage(f, RR_CLI_BUDGET_FRAMES | RR_CLI_BUDGET_PIXELS | RR_CLI_BUDGET_ROWS |
+                               RR_CLI_BUDGET_SAMPLES | RR_CLI_BUDGET_MEMORY);
+    fprintf(f, "Ctrl-C (SIGINT) or SIGTERM finishes the frame being written, stops ffmpeg,\n"
+               "removes temporary files and exits 130 / 143; --resume continues from there.\n");
 }
 
 static void usage_render(FILE *f) {
@@ -128,6 +130,16 @@ static int parse_args(int argc, char **argv, int is_run, render_args *a) {
     for (int i = 1; i < argc; i++) {
         const char *o = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
+        int bo = rr_cli_budget_option(argc, argv, &i,
+                                      RR_CLI_BUDGET_FRAMES | RR_CLI_BUDGET_PIXELS |
+                                          RR_CLI_BUDGET_MEMORY |
+                                          (is_run ? RR_CLI_BUDGET_SAMPLES : RR_CLI_BUDGET_ROWS),
+                                      &ro->budget);
+        if (bo >= 0) {
+            if (bo)
+                return bo;
+            continue;
+        }
 #define NEED_VALUE()                                                                               \
     do {                                                                                           \
         if (!v)                                                                                    \
@@ -654,6 +666,7 @@ int cmd_render(int argc, char **argv) {
     }
     if ((rc = build_map(&a, map)) >= 0)
         goto done;
+    map->max_rows = a.o.budget.max_rows;
     rc = 2;
     rr_traj tr;
     char sha[65];
@@ -747,7 +760,7 @@ int cmd_run(int argc, char **argv) {
             return 2;
         }
     } else {
-        rc = rr_cli_simulate_scene(sc, outdir, a.o.force || partial, &tr, a.quiet);
+        rc = rr_cli_simulate_scene(sc, outdir, a.o.force || partial, &a.o.budget, &tr, a.quiet);
         if (rc != 0) {
             rr_traj_free(&tr);
             rr_scene_free(sc);

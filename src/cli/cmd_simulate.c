@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 
 #include "cli.h"
+#include "rollreplay/rr_budget.h"
 #include "rollreplay/rr_scene.h"
 #include "rollreplay/rr_sim.h"
 
@@ -23,6 +24,7 @@ static void usage(FILE *f) {
             "                   maneuver.frequency_hz=0.46, model.type=3dof (repeatable)\n"
             "  --force          overwrite an existing trajectory in DIR\n"
             "  --quiet          no progress or summary lines\n");
+    rr_cli_budget_usage(f, RR_CLI_BUDGET_SAMPLES | RR_CLI_BUDGET_MEMORY);
 }
 
 void rr_cli_default_outdir(const rr_scene *sc, char *buf, size_t n) {
@@ -39,11 +41,22 @@ static int file_exists(const char *path) {
     return stat(path, &st) == 0;
 }
 
-int rr_cli_simulate_scene(const rr_scene *sc, const char *outdir, int force, rr_traj *traj,
-                          int quiet) {
+int rr_cli_simulate_scene(const rr_scene *sc, const char *outdir, int force,
+                          const rr_budget *budget, rr_traj *traj, int quiet) {
     char traj_path[1024], summary_path[1024];
     rr_diag d;
     rr_diag_clear(&d);
+    rr_traj_init_empty(traj);
+    /* the budgets, before anything is created or allocated */
+    long long samples = 0;
+    double bytes = rr_sim_memory_estimate(&sc->sim, &samples);
+    char how[160];
+    snprintf(how, sizeof how, "%lld samples of %d channels", samples, (int)RR_TRAJ_NCH);
+    if (rr_budget_check_samples(budget, samples, sc->path, &d) ||
+        rr_budget_check_memory(budget, bytes, sc->path, how, &d)) {
+        rr_cli_error(NULL, RR_ERANGE, &d);
+        return 2;
+    }
     snprintf(traj_path, sizeof traj_path, "%s/trajectory.csv", outdir);
     snprintf(summary_path, sizeof summary_path, "%s/summary.json", outdir);
     if (!force && (file_exists(traj_path) || file_exists(summary_path))) {
@@ -149,8 +162,17 @@ int cmd_simulate(int argc, char **argv) {
     const char *scene_path = NULL, *outdir = NULL;
     const char *sets[MAX_SETS];
     int nsets = 0, force = 0, quiet = 0;
+    rr_budget budget;
+    rr_budget_default(&budget);
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
+        int bo = rr_cli_budget_option(argc, argv, &i, RR_CLI_BUDGET_SAMPLES | RR_CLI_BUDGET_MEMORY,
+                                      &budget);
+        if (bo >= 0) {
+            if (bo)
+                return bo;
+            continue;
+        }
         if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
             usage(stdout);
             return 0;
@@ -214,7 +236,7 @@ int cmd_simulate(int argc, char **argv) {
         rr_cli_default_outdir(sc, dir, sizeof dir);
     rr_traj traj;
     rr_traj_init_empty(&traj);
-    int rc = rr_cli_simulate_scene(sc, dir, force, &traj, quiet);
+    int rc = rr_cli_simulate_scene(sc, dir, force, &budget, &traj, quiet);
     rr_traj_free(&traj);
     rr_scene_free(sc);
     free(sc);

@@ -988,11 +988,11 @@ static int apply(ctx *c, const assign *a) {
     }
     case RR_KT_SIZE: {
         int w = 0, h = 0;
-        char x = 0, tail = 0;
-        if (s->is_null || sscanf(s->text, "%d%c%d%c", &w, &x, &h, &tail) != 3 || x != 'x')
+        int ps = s->is_null ? RR_EPARSE : rr_parse_size(s->text, 16, 8192, &w, &h);
+        if (ps == RR_EPARSE)
             return err(c, RR_EPARSE, a->file, a->line, a->key, "WIDTHxHEIGHT, e.g. 1280x720", found,
                        NULL);
-        if (w < 16 || h < 16 || w > 8192 || h > 8192 || (w & 1) || (h & 1))
+        if (ps != RR_OK || (w & 1) || (h & 1))
             return err(c, RR_ERANGE, a->file, a->line, a->key,
                        "even width and height from 16 to 8192", s->text, NULL);
         c->sc->render.width = w;
@@ -1337,12 +1337,25 @@ static void scene_dir(const char *path, char *dir, size_t n) {
         snprintf(dir, n, "%.*s", (int)(slash - path), path);
 }
 
-static void file_stem(const char *path, char *out, size_t n) {
+/* the default name: the file's stem made a name (name_ok), so that out/NAME stays inside out/
+ * whatever the file is called: "...yaml" gives "__", "my scene.yaml" "my_scene" */
+void rr_default_name(const char *path, char *out, size_t n) {
+    RR_ASSERT(path && out && n > 0);
     const char *base = strrchr(path, '/');
     base = base ? base + 1 : path;
     const char *dot = strrchr(base, '.');
     size_t len = dot && dot != base ? (size_t)(dot - base) : strlen(base);
     snprintf(out, n, "%.*s", (int)len, base);
+    for (char *p = out; *p; p++)
+        if (!((*p >= 'A' && *p <= 'Z') || (*p >= 'a' && *p <= 'z') || (*p >= '0' && *p <= '9') ||
+              *p == '_' || *p == '.' || *p == '-'))
+            *p = '_';
+    if (!name_ok(out) || !strcmp(out, "."))
+        for (char *p = out; *p; p++)
+            if (*p == '.')
+                *p = '_';
+    if (!out[0])
+        snprintf(out, n, "scene");
 }
 
 /* last assignment of key index k in [0, n), or -1 */
@@ -1412,7 +1425,7 @@ int rr_scene_load(const char *path, const char *const *overrides, int n_override
     for (int i = 0; st == RR_OK && i < n_scene; i++)
         st = apply(c, &c->a[i]);
     if (st == RR_OK && !sc->name[0])
-        file_stem(path, sc->name, sizeof sc->name);
+        rr_default_name(path, sc->name, sizeof sc->name);
     if (st == RR_OK)
         st = check_keys(c);
     if (st == RR_OK && sc->maneuver.kind == RR_MAN_TABLE)

@@ -553,14 +553,6 @@ static int parse_metrics(sctx *c, struct fy_node *v, int line) {
     return RR_OK;
 }
 
-static void stem_of(const char *path, char *out, size_t n) {
-    const char *b = strrchr(path, '/');
-    b = b ? b + 1 : path;
-    const char *dot = strrchr(b, '.');
-    size_t len = dot && dot != b ? (size_t)(dot - b) : strlen(b);
-    snprintf(out, n, "%.*s", (int)len, b);
-}
-
 static int load_tree(sctx *c, struct fy_node *root) {
     rr_sweep_spec *sp = c->sp;
     struct fy_node *sample = NULL, *search = NULL;
@@ -635,7 +627,7 @@ static int load_tree(sctx *c, struct fy_node *root) {
         return RR_ENOTFOUND;
     }
     if (!sp->name[0])
-        stem_of(c->file, sp->name, sizeof sp->name);
+        rr_default_name(c->file, sp->name, sizeof sp->name);
     return RR_OK;
 }
 

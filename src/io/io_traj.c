@@ -12,6 +12,7 @@
 #include <csv.h>
 
 #include "io_import.h"
+#include "rollreplay/rr_budget.h"
 #include "rollreplay/rr_io.h"
 #include "rollreplay/rr_parse.h"
 
@@ -319,6 +320,14 @@ static void data_record(reader *r) {
         fail(r, RR_EPARSE, r->colname[r->tcol], "strictly increasing time", got, msg);
         return;
     }
+    rr_budget b;
+    rr_budget_default(&b);
+    if (r->map && r->map->max_rows > 0)
+        b.max_rows = r->map->max_rows;
+    if (rr_budget_check_rows(&b, (long long)tr->nrows + 1, r->path, r->line, r->d)) {
+        r->status = RR_ERANGE;
+        return;
+    }
     if (tr->nrows >= tr->cap && rr_traj_reserve(tr, 2 * tr->cap) != RR_OK) {
         fail(r, RR_ENOMEM, NULL, NULL, NULL, NULL);
         return;
@@ -528,6 +537,13 @@ int rr_traj_import(const char *path, const rr_import_map *m, rr_traj *tr, rr_imp
         r->line = r->header_line;
         resolve_columns(r); /* a header and no rows */
         st = r->status;
+    }
+    if (st == RR_OK && tr->nrows == 0) {
+        /* a header only: nothing to replay or compare (said here, not as "invalid argument"
+         * from whatever would use the empty trajectory) */
+        rr_diag_set(d, path, r->line, NULL, "at least one data row after the header", "end of file",
+                    "a header only, no samples");
+        st = RR_EPARSE;
     }
     if (st == RR_OK && r->speed_n > 0) {
         rep->has_speed = 1;

@@ -214,6 +214,8 @@ int rr_replay_grid(const char *const *run_paths, const char *const *labels_in, i
     res->count = count;
     res->width = gl.width;
     res->height = gl.height;
+    if ((st = rr_replay_budget_check(o, gl.width, gl.height, count, d)))
+        goto done;
     csv = calloc((size_t)count * (size_t)(1 + 5 * n), sizeof *csv);
     if (!csv) {
         st = RR_ENOMEM;

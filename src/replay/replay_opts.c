@@ -1,5 +1,6 @@
 /* replay_opts.c - the one set of replay defaults, the scene's render section on top of them, and
  * frame times. */
+#include <stdio.h>
 #include <string.h>
 
 #include "rollreplay/rr_replay.h"
@@ -25,6 +26,25 @@ void rr_replay_opts_default(rr_replay_opts *o) {
     o->wheels = 1;
     o->frame_first = o->frame_last = -1;
     rr_video_opts_default(&o->video_opts);
+    rr_budget_default(&o->budget);
+}
+
+double rr_replay_memory_estimate(int w, int h, int msaa) {
+    return 128.0 * 1048576.0 + (double)w * (double)h * (24.0 + 7.0 * (double)msaa);
+}
+
+int rr_replay_budget_check(const rr_replay_opts *o, int w, int h, long long count, rr_diag *d) {
+    RR_ASSERT(o);
+    int st = rr_budget_check_pixels(&o->budget, w, h, d);
+    if (!st) {
+        char how[96];
+        snprintf(how, sizeof how, "frames of %dx%d with %d-sample antialiasing", w, h, o->msaa);
+        st = rr_budget_check_memory(&o->budget, rr_replay_memory_estimate(w, h, o->msaa),
+                                    "the render", how, d);
+    }
+    if (!st && count >= 0)
+        st = rr_budget_check_frames(&o->budget, count, NULL, d);
+    return st;
 }
 
 int rr_replay_opts_apply_scene(rr_replay_opts *o, const rr_scene *sc, unsigned given, rr_diag *d) {

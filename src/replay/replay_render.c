@@ -293,6 +293,15 @@ int rr_replay_render(rr_traj *tr, const rr_replay_source *src, const rr_replay_o
     }
     long count = rr_view_frame_count(t0, t1, o->fps, o->slowmo);
     res->count = count;
+    /* the budgets, before the renderer, the meshes or a file (the 1e12 s trajectory stops here) */
+    char span[200];
+    snprintf(span, sizeof span, "%.100s: t = %g..%g s at %g fps (slow motion %g)", label, t0, t1,
+             o->fps, o->slowmo);
+    if ((st = rr_replay_budget_check(o, o->width, o->height, -1, d)) ||
+        (st = rr_budget_check_frames(&o->budget, count, span, d))) {
+        rr_view_free(&view);
+        return st;
+    }
     /* the frames this process draws: all, a range or a shard */
     long first = 0, last = count - 1;
     if (o->shard_count > 0) {

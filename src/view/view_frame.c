@@ -5,6 +5,7 @@
  * body roll. What the trajectory lacks takes a value that keeps the picture honest: the path at
  * the origin, no roll, wheels at their static height; the HUD shows those values as unavailable.
  */
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -192,7 +193,8 @@ long rr_view_frame_count(double t_start, double t_end, double fps, double slowmo
         slowmo = 1.0;
     if (!(fps > 0) || !(t_end >= t_start))
         return 0;
-    return (long)floor((t_end - t_start) * fps * slowmo + 1e-9) + 1;
+    double n = floor((t_end - t_start) * fps * slowmo + 1e-9) + 1;
+    return n < 9.2e18 ? (long)n : LONG_MAX; /* a 1e300 s span: counted, not undefined */
 }
 
 void rr_view_frame(const rr_view *v, double t, rr_frame *f) {
