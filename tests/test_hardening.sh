@@ -100,7 +100,7 @@ expect_err "more than the budget of 10;"
 # a header-only trajectory says so
 printf 't_s,phi_rad\n' > "$tmp/header_only.csv"
 check "header-only trajectory" 2 "$RR" render "$tmp/header_only.csv" -o "$tmp/ho" --size 64x48 --quiet
-expect_err "header_only.csv:1: expected at least one data row after the header, got end of file: a header only, no samples"
+expect_err "header_only.csv: expected at least one data row after the header, got none: a header only, nothing to replay"
 refute_err "invalid argument"
 
 # the default output directory never leaves out/: a scene file named "...yaml" without name:

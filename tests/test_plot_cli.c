@@ -42,9 +42,8 @@ static void test_bad(void) {
         {"wrong_type.yaml", "wrong_type.yaml:2: dpi: expected a number, got high"},
         {"bad_stat.yaml", "bad_stat.yaml:8: panels.cycles: expected a cycle statistic"},
         {"missing_run.yaml", "missing_run.yaml:3: runs.ghost: expected an existing run"},
-        /* a header-only trajectory is refused by the reader, naming the file and its line */
-        {"empty_trajectory.yaml", "empty_run/trajectory.csv:3: expected at least one data row "
-                                  "after the header, got end of file"},
+        {"empty_trajectory.yaml", "empty_trajectory.yaml:3: runs.empty: expected a trajectory "
+                                  "with at least two samples, got an empty trajectory"},
         {"syntax.yaml", "syntax.yaml:"},
     };
     char err[4096], args[1400];

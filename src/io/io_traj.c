@@ -538,13 +538,6 @@ int rr_traj_import(const char *path, const rr_import_map *m, rr_traj *tr, rr_imp
         resolve_columns(r); /* a header and no rows */
         st = r->status;
     }
-    if (st == RR_OK && tr->nrows == 0) {
-        /* a header only: nothing to replay or compare (said here, not as "invalid argument"
-         * from whatever would use the empty trajectory) */
-        rr_diag_set(d, path, r->line, NULL, "at least one data row after the header", "end of file",
-                    "a header only, no samples");
-        st = RR_EPARSE;
-    }
     if (st == RR_OK && r->speed_n > 0) {
         rep->has_speed = 1;
         rep->speed_mean = r->speed_sum / (double)r->speed_n;

@@ -235,6 +235,12 @@ int rr_replay_render(rr_traj *tr, const rr_replay_source *src, const rr_replay_o
                     "rollreplay frames DIR --video FILE");
         return RR_EINVAL;
     }
+    if (tr->nrows < 1) { /* a header only: said so, not "invalid argument" */
+        rr_diag_set(d, label, 0, NULL, "at least one data row after the header", "none",
+                    "a header only, nothing to replay");
+        res->what = NULL;
+        return RR_EPARSE;
+    }
     /* what the trajectory lacks: derive what can be derived, name the rest */
     unsigned char had[RR_TRAJ_NCH], derived[RR_TRAJ_NCH], missing[RR_TRAJ_NCH];
     memcpy(had, tr->present, sizeof had);
