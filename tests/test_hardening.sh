@@ -40,6 +40,11 @@ expect_err "speed_kmh: expected UTF-8 text"
 # the same two bytes as a sweep file (the sweep loader must check the text before libfyaml too)
 check "sweep file with a non-UTF-8 directive" 2 "$RR" sweep tests/data/bad/scenes/directive_not_utf8.yaml -o "$tmp/sw"
 expect_err "directive_not_utf8.yaml:1: expected UTF-8 text, got a byte that is not UTF-8 \(byte 0xFF\) at column 2"
+# and as an import map (rr_io's one libfyaml set-up, io_yaml.c, checks the text for all three)
+printf 't,phi\n0,0\n1,0.1\n' >"$tmp/imp.csv"
+check "import map with a non-UTF-8 directive" 2 "$RR" render "$tmp/imp.csv" -o "$tmp/im" \
+    --map tests/data/bad/scenes/directive_not_utf8.yaml
+expect_err "directive_not_utf8.yaml:1: expected UTF-8 text, got a byte that is not UTF-8 \(byte 0xFF\) at column 2"
 
 # junk after a --set value is an error, and libfyaml's raw lines are never printed
 check "--set list with junk" 2 "$RR" simulate "$SCENE" -o "$tmp/j" $SHORT \

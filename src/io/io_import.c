@@ -11,6 +11,7 @@
 #include <libfyaml.h>
 
 #include "io_import.h"
+#include "io_yaml.h"
 #include "rollreplay/rr_io.h"
 
 /* ---------------------------------------------------------------- units */
@@ -316,21 +317,7 @@ int rr_import_map_option(rr_import_map *m, const char *key, const char *value, c
 }
 
 /* ---------------------------------------------------------------- the YAML section */
-static int line_of(struct fy_node *n) {
-    struct fy_token *t = n && fy_node_is_scalar(n) ? fy_node_get_scalar_token(n) : NULL;
-    const struct fy_mark *mk = t ? fy_token_start_mark(t) : NULL;
-    return mk ? mk->line + 1 : 0;
-}
-
-/* a scalar's text, NUL-terminated into buf; 0 if n is not a scalar */
-static int scalar_text(struct fy_node *n, char *buf, size_t size) {
-    size_t len = 0;
-    const char *t = n && fy_node_is_scalar(n) ? fy_node_get_scalar(n, &len) : NULL;
-    if (!t)
-        return 0;
-    snprintf(buf, size, "%.*s", (int)(len < size ? len : size - 1), t);
-    return 1;
-}
+static int line_of(struct fy_node *n) { return io_yaml_line(n, 0); }
 
 int io_import_parse_node(struct fy_node *sec, const char *file, rr_import_map *m, rr_diag *d) {
     if (!sec || !fy_node_is_mapping(sec)) {
@@ -343,7 +330,7 @@ int io_import_parse_node(struct fy_node *sec, const char *file, rr_import_map *m
     while ((p = fy_node_mapping_iterate(sec, &it))) {
         struct fy_node *kn = fy_node_pair_key(p), *vn = fy_node_pair_value(p);
         char key[64], val[256], full[80];
-        if (!scalar_text(kn, key, sizeof key)) {
+        if (io_yaml_text(kn, key, sizeof key) != RR_OK) {
             rr_diag_set(d, file, line_of(kn), "import", "a scalar key", NULL, NULL);
             return RR_EPARSE;
         }
@@ -359,7 +346,8 @@ int io_import_parse_node(struct fy_node *sec, const char *file, rr_import_map *m
             while ((p2 = fy_node_mapping_iterate(vn, &it2))) {
                 struct fy_node *k2 = fy_node_pair_key(p2), *v2 = fy_node_pair_value(p2);
                 char src[64], rhs[160], spec[240];
-                if (!scalar_text(k2, src, sizeof src) || !scalar_text(v2, rhs, sizeof rhs)) {
+                if (io_yaml_text(k2, src, sizeof src) != RR_OK ||
+                    io_yaml_text(v2, rhs, sizeof rhs) != RR_OK) {
                     rr_diag_set(d, file, line_of(k2), full,
                                 "SOURCE: \"channel[:unit][:neg]\" (scalars)", NULL, NULL);
                     return RR_EPARSE;
@@ -370,7 +358,7 @@ int io_import_parse_node(struct fy_node *sec, const char *file, rr_import_map *m
             }
             continue;
         }
-        if (!scalar_text(vn, val, sizeof val)) {
+        if (io_yaml_text(vn, val, sizeof val) != RR_OK) {
             rr_diag_set(d, file, line_of(kn), full, "a scalar", NULL, NULL);
             return RR_EPARSE;
         }
@@ -383,22 +371,22 @@ int io_import_parse_node(struct fy_node *sec, const char *file, rr_import_map *m
 
 int rr_import_map_load(const char *path, rr_import_map *m, rr_diag *d) {
     RR_ASSERT(path && m);
-    struct fy_parse_cfg cfg;
-    memset(&cfg, 0, sizeof cfg);
-    cfg.flags = FYPCF_QUIET;
-    struct fy_document *fyd = fy_document_build_from_file(&cfg, path);
-    if (!fyd) {
-        FILE *f = fopen(path, "r");
-        if (!f) {
-            rr_diag_set(d, path, 0, NULL, NULL, NULL, "cannot open the import map");
-            return RR_ENOTFOUND;
-        }
-        fclose(f);
-        rr_diag_set(d, path, 0, NULL, "a YAML document", NULL, "YAML syntax error");
-        return RR_EPARSE;
+    /* checked text only (io_yaml.h): libfyaml never sees bytes that are not UTF-8 */
+    char *text = NULL;
+    size_t len = 0;
+    int st = io_yaml_read(path, "an import map", &text, &len, d);
+    if (st != RR_OK)
+        return st;
+    struct fy_document *fyd = NULL;
+    io_yaml_error ye;
+    if ((st = io_yaml_build(text, len, &fyd, &ye)) != RR_OK) {
+        if (st == RR_EPARSE)
+            rr_diag_set(d, path, ye.line, NULL, "a YAML document", NULL, "%s",
+                        ye.msg[0] ? ye.msg : "YAML syntax error");
+        free(text);
+        return st;
     }
     struct fy_node *root = fy_document_root(fyd);
-    int st = RR_OK;
     struct fy_node *sec = root && fy_node_is_mapping(root)
                               ? fy_node_mapping_lookup_by_string(root, "import", 6)
                               : NULL;
@@ -408,6 +396,7 @@ int rr_import_map_load(const char *path, rr_import_map *m, rr_diag *d) {
     } else if (sec) {
         st = io_import_parse_node(sec, path, m, d);
     }
-    fy_document_destroy(fyd);
+    fy_document_destroy(fyd); /* before the text it points into */
+    free(text);
     return st;
 }

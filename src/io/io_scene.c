@@ -19,6 +19,7 @@
 
 #include "io_import.h"
 #include "io_scene_keys.h"
+#include "io_yaml.h"
 #include "rollreplay/rr_parse.h"
 #include "rollreplay/rr_scene.h"
 
@@ -398,22 +399,6 @@ static assign *new_assign(ctx *c) {
     return a;
 }
 
-static int node_line(struct fy_node *n) {
-    struct fy_token *t = n ? fy_node_get_scalar_token(n) : NULL;
-    const struct fy_mark *m = t ? fy_token_start_mark(t) : NULL;
-    return m ? m->line + 1 : 0;
-}
-
-static const char *node_kind(struct fy_node *n) {
-    if (!n)
-        return "null";
-    if (fy_node_is_mapping(n))
-        return "a mapping";
-    if (fy_node_is_sequence(n))
-        return "a list";
-    return "a scalar";
-}
-
 static int take_scalar(struct fy_node *n, scalar *s) {
     size_t len = 0;
     const char *t = n ? fy_node_get_scalar(n, &len) : NULL;
@@ -424,8 +409,7 @@ static int take_scalar(struct fy_node *n, scalar *s) {
         memcpy(s->text, t, len);
     s->text[len] = '\0';
     s->plain = !n || fy_node_get_style(n) == FYNS_PLAIN;
-    s->is_null = s->plain && (len == 0 || !strcmp(s->text, "~") || !strcmp(s->text, "null") ||
-                              !strcmp(s->text, "Null") || !strcmp(s->text, "NULL"));
+    s->is_null = io_yaml_is_null(n);
     return RR_OK;
 }
 
@@ -491,9 +475,9 @@ static int flatten(ctx *c, struct fy_node *map, const char *prefix, size_t strip
     struct fy_node_pair *p;
     while ((p = fy_node_mapping_iterate(map, &it))) {
         struct fy_node *kn = fy_node_pair_key(p), *val = fy_node_pair_value(p);
-        int line = src == SRC_SET ? 0 : node_line(kn);
+        int line = src == SRC_SET ? 0 : io_yaml_line(kn, 0);
         if (!kn || !fy_node_is_scalar(kn))
-            return err(c, RR_EPARSE, file, line, prefix, "a scalar key", node_kind(kn), NULL);
+            return err(c, RR_EPARSE, file, line, prefix, "a scalar key", io_yaml_kind(kn), NULL);
         scalar ks;
         if (take_scalar(kn, &ks) != RR_OK)
             return RR_ENOMEM;
@@ -501,14 +485,14 @@ static int flatten(ctx *c, struct fy_node *map, const char *prefix, size_t strip
         snprintf(full, sizeof full, "%s%s%s", prefix, prefix[0] ? "." : "", ks.text);
         snprintf(shown, sizeof shown, "%s", strlen(full) > strip ? full + strip : full);
         free_scalar(&ks);
-        int vline = val && fy_node_is_scalar(val) && src != SRC_SET ? node_line(val) : line;
+        int vline = val && fy_node_is_scalar(val) && src != SRC_SET ? io_yaml_line(val, 0) : line;
         if (vline <= 0)
             vline = line;
         int st;
         if (!strcmp(full, "tyre.scaling")) {
             if (!val || !fy_node_is_mapping(val))
-                return err(c, RR_EPARSE, file, line, shown, "a mapping NAME: value", node_kind(val),
-                           NULL);
+                return err(c, RR_EPARSE, file, line, shown, "a mapping NAME: value",
+                           io_yaml_kind(val), NULL);
             void *it2 = NULL;
             struct fy_node_pair *p2;
             int k = find_key("tyre.scaling");
@@ -516,14 +500,14 @@ static int flatten(ctx *c, struct fy_node *map, const char *prefix, size_t strip
                 struct fy_node *k2 = fy_node_pair_key(p2), *v2 = fy_node_pair_value(p2);
                 scalar s2;
                 if (!k2 || !fy_node_is_scalar(k2))
-                    return err(c, RR_EPARSE, file, node_line(k2), shown, "a coefficient name",
-                               node_kind(k2), NULL);
+                    return err(c, RR_EPARSE, file, io_yaml_line(k2, 0), shown, "a coefficient name",
+                               io_yaml_kind(k2), NULL);
                 if (take_scalar(k2, &s2) != RR_OK)
                     return RR_ENOMEM;
                 char shown2[200];
                 snprintf(shown2, sizeof shown2, "%s.%s", shown, s2.text);
-                st = add_leaf(c, k, shown2, s2.text, v2, file, src == SRC_SET ? 0 : node_line(k2),
-                              src);
+                st = add_leaf(c, k, shown2, s2.text, v2, file,
+                              src == SRC_SET ? 0 : io_yaml_line(k2, 0), src);
                 free_scalar(&s2);
                 if (st)
                     return st;
@@ -565,7 +549,7 @@ static int flatten(ctx *c, struct fy_node *map, const char *prefix, size_t strip
                     return st;
                 continue;
             }
-            return err(c, RR_EPARSE, file, line, shown, "a mapping", node_kind(val), NULL);
+            return err(c, RR_EPARSE, file, line, shown, "a mapping", io_yaml_kind(val), NULL);
         }
         char msg[200];
         unknown_key_msg(full, msg, sizeof msg);
@@ -579,18 +563,10 @@ static int flatten(ctx *c, struct fy_node *map, const char *prefix, size_t strip
  * when the error is at the top level. */
 static void syntax_error_key(const char *text, size_t len, char *out, size_t n) {
     out[0] = '\0';
-    struct fy_diag_cfg dc;
-    fy_diag_cfg_default(&dc);
-    dc.fp = NULL;
-    dc.output_fn = NULL;
-    struct fy_diag *diag = fy_diag_create(&dc);
+    struct fy_parse_cfg cfg;
+    struct fy_diag *diag = io_yaml_quiet(&cfg);
     if (!diag)
         return;
-    fy_diag_set_collect_errors(diag, true);
-    struct fy_parse_cfg cfg;
-    memset(&cfg, 0, sizeof cfg);
-    cfg.flags = FYPCF_QUIET | FYPCF_COLLECT_DIAG;
-    cfg.diag = diag;
     struct fy_parser *fyp = fy_parser_create(&cfg);
     enum { DEPTH = 16 };
     char key[DEPTH][64];
@@ -648,68 +624,33 @@ static void syntax_error_key(const char *text, size_t len, char *out, size_t n) 
  * with errors is refused (libfyaml may return a partial one). */
 static int parse_yaml(ctx *c, const char *file, const char *text, size_t len,
                       struct fy_document **out) {
-    *out = NULL;
-    struct fy_diag_cfg dc;
-    fy_diag_cfg_default(&dc);
-    dc.fp = NULL;
-    dc.output_fn = NULL;
-    struct fy_diag *diag = fy_diag_create(&dc);
-    if (!diag)
-        return RR_ENOMEM;
-    fy_diag_set_collect_errors(diag, true);
-    struct fy_parse_cfg cfg;
-    memset(&cfg, 0, sizeof cfg);
-    cfg.flags = FYPCF_QUIET | FYPCF_COLLECT_DIAG;
-    cfg.diag = diag;
-    struct fy_document *fyd = fy_document_build_from_string(&cfg, text, len);
-    void *it = NULL;
-    struct fy_diag_error *e = fy_diag_errors_iterate(diag, &it);
-    int st = RR_OK;
-    if (!fyd || e) {
-        int line = e ? e->line : 0;
-        if (!strcmp(file, "--set"))
-            line = 0; /* a one-line value: the line says nothing */
-        /* name the key the error is in, where there is one */
-        char inkey[160] = "";
-        if (e && strcmp(file, "--set") != 0)
-            syntax_error_key(text, len, inkey, sizeof inkey);
-        st = err(c, RR_EPARSE, file, line, inkey[0] ? inkey : NULL, NULL, NULL,
-                 e && e->msg ? e->msg : "YAML syntax error");
-        if (fyd)
-            fy_document_destroy(fyd);
-        fyd = NULL;
-    }
-    fy_diag_destroy(diag);
-    *out = fyd;
-    return st;
+    io_yaml_error e;
+    int st = io_yaml_build(text, len, out, &e);
+    if (st != RR_EPARSE)
+        return st;
+    int line = e.line;
+    if (!strcmp(file, "--set"))
+        line = 0; /* a one-line value: the line says nothing */
+    /* name the key the error is in, where there is one */
+    char inkey[160] = "";
+    if (strcmp(file, "--set") != 0)
+        syntax_error_key(text, len, inkey, sizeof inkey);
+    return err(c, RR_EPARSE, file, line, inkey[0] ? inkey : NULL, NULL, NULL,
+               e.msg[0] ? e.msg : "YAML syntax error");
 }
 
 static int load_doc(ctx *c, const char *path, struct fy_document **out) {
     *out = NULL;
-    struct stat sb;
-    if (stat(path, &sb) != 0) {
-        int e = errno;
-        rr_diag_set(c->d, path, 0, NULL, NULL, NULL, "cannot open: %s", strerror(e));
-        return e == ENOENT ? RR_ENOTFOUND : RR_EIO;
-    }
-    if (S_ISDIR(sb.st_mode))
-        return err(c, RR_EIO, path, 0, NULL, "a file", "a directory", NULL);
-    if (sb.st_size == 0)
-        return err(c, RR_EPARSE, path, 0, NULL, "a YAML mapping", "an empty file", NULL);
     char **slot = c->text[0] ? &c->text[1] : &c->text[0];
     size_t len = 0;
-    int st = rr_text_load(path, RR_TEXT_MAX_BYTES, slot, &len, c->d);
+    int st = io_yaml_read(path, "a file", slot, &len, c->d);
     if (st != RR_OK)
         return st;
     struct fy_document *fyd = NULL;
     st = parse_yaml(c, path, *slot, len, &fyd);
-    if (st == RR_OK && !fyd)
-        st = err(c, RR_EPARSE, path, 0, NULL, "a YAML mapping", "an empty document", NULL);
-    if (st == RR_OK && (!fy_document_root(fyd) || !fy_node_is_mapping(fy_document_root(fyd)))) {
-        st = err(c, RR_EPARSE, path, node_line(fy_document_root(fyd)), NULL, "a YAML mapping",
-                 fy_document_root(fyd) ? node_kind(fy_document_root(fyd)) : "an empty document",
-                 NULL);
-        fy_document_destroy(fyd);
+    if (st == RR_OK && (st = io_yaml_root_mapping(fyd, path, c->d)) != RR_OK) {
+        if (fyd)
+            fy_document_destroy(fyd);
         fyd = NULL;
     }
     *out = fyd;
@@ -757,7 +698,7 @@ static int flatten_override(ctx *c, const char *ov) {
             k = find_key(key);
             goto leaf;
         } else {
-            st = err(c, RR_EPARSE, "--set", 0, key, "a mapping", node_kind(root), NULL);
+            st = err(c, RR_EPARSE, "--set", 0, key, "a mapping", io_yaml_kind(root), NULL);
         }
         if (fyd)
             fy_document_destroy(fyd);
@@ -791,7 +732,7 @@ leaf:;
         }
     } else {
         st = err(c, RR_EPARSE, "--set", 0, key, "a number or list",
-                 root ? node_kind(root) : "text that is not valid YAML",
+                 root ? io_yaml_kind(root) : "text that is not valid YAML",
                  yst != RR_OK && yerr.msg[0] ? yerr.msg : NULL);
     }
     if (fyd)

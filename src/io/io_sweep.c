@@ -4,6 +4,7 @@
  * text as written so that a case is exactly "simulate BASE --set key=TEXT ...". Errors name the
  * file, the line, the key and what was expected. On failure the spec is freed and zeroed. */
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -12,6 +13,7 @@
 
 #include <libfyaml.h>
 
+#include "io_yaml.h"
 #include "rollreplay/rr_parse.h"
 #include "rollreplay/rr_scene.h"
 
@@ -27,68 +29,14 @@ static int fail(sctx *c, int st, int line, const char *key, const char *expected
     return st;
 }
 
-/* line of a node: its own token for scalars, else the first scalar inside, else fallback */
-static int line_of(struct fy_node *n, int fallback) {
-    if (!n)
-        return fallback;
-    if (fy_node_is_scalar(n)) {
-        struct fy_token *t = fy_node_get_scalar_token(n);
-        const struct fy_mark *m = t ? fy_token_start_mark(t) : NULL;
-        return m ? m->line + 1 : fallback;
-    }
-    void *it = NULL;
-    if (fy_node_is_mapping(n)) {
-        struct fy_node_pair *p = fy_node_mapping_iterate(n, &it);
-        return p ? line_of(fy_node_pair_key(p), fallback) : fallback;
-    }
-    struct fy_node *item = fy_node_sequence_iterate(n, &it);
-    return item ? line_of(item, fallback) : fallback;
-}
-
-static const char *kind_of(struct fy_node *n) {
-    if (!n)
-        return "nothing";
-    if (fy_node_is_mapping(n))
-        return "a mapping";
-    if (fy_node_is_sequence(n))
-        return "a list";
-    return "a scalar";
-}
-
-/* scalar text into buf; 0 when the node is not a scalar or does not fit */
-static int text_of(struct fy_node *n, char *buf, size_t cap) {
-    size_t len = 0;
-    const char *t = n && fy_node_is_scalar(n) ? fy_node_get_scalar(n, &len) : NULL;
-    if (!t || len >= cap)
-        return 0;
-    memcpy(buf, t, len);
-    buf[len] = '\0';
-    return 1;
-}
-
-static int is_null_scalar(struct fy_node *n) {
-    if (!n)
-        return 1;
-    if (!fy_node_is_scalar(n) || fy_node_get_style(n) != FYNS_PLAIN)
-        return 0;
-    size_t len = 0;
-    const char *t = fy_node_get_scalar(n, &len);
-    return len == 0 || (len == 1 && t[0] == '~') || (len == 4 && !strncmp(t, "null", 4));
-}
-
+/* a plain scalar as a finite number (rr_parse_double); RR_EPARSE otherwise */
 static int num_of(struct fy_node *n, double *out) {
-    char buf[128], *end = NULL;
-    if (!text_of(n, buf, sizeof buf) || fy_node_get_style(n) != FYNS_PLAIN)
-        return 0;
-    errno = 0;
-    double v = strtod(buf, &end);
-    if (end == buf || *end || !isfinite(v))
-        return 0;
-    *out = v;
-    return 1;
+    char buf[128];
+    if (io_yaml_text(n, buf, sizeof buf) != RR_OK || fy_node_get_style(n) != FYNS_PLAIN)
+        return RR_EPARSE;
+    return rr_parse_double(buf, -DBL_MAX, DBL_MAX, out) == RR_OK ? RR_OK : RR_EPARSE;
 }
 
-/* a varied key: known to --set, not used twice in the file */
 static int check_key(sctx *c, const char *key, int line) {
     rr_diag kd;
     rr_diag_clear(&kd);
@@ -183,10 +131,10 @@ static int value_list(sctx *c, rr_sweep_dim *dm, int k, const char *shown, struc
         void *it = NULL;
         struct fy_node *item;
         for (int r = 0; (item = fy_node_sequence_iterate(v, &it)); r++) {
-            int il = line_of(item, line);
-            if (!fy_node_is_scalar(item) || is_null_scalar(item) ||
-                !text_of(item, text, sizeof text))
-                return fail(c, RR_EPARSE, il, shown, "a scalar value", kind_of(item), NULL);
+            int il = io_yaml_line(item, line);
+            if (!fy_node_is_scalar(item) || io_yaml_is_null(item) ||
+                io_yaml_text(item, text, sizeof text))
+                return fail(c, RR_EPARSE, il, shown, "a scalar value", io_yaml_kind(item), NULL);
             int st = set_cell(dm, r, k, text, il);
             if (st)
                 return st;
@@ -195,7 +143,7 @@ static int value_list(sctx *c, rr_sweep_dim *dm, int k, const char *shown, struc
     }
     if (!v || !fy_node_is_mapping(v))
         return fail(c, RR_EPARSE, line, shown, "a list or {from, to, step} / {from, to, n}",
-                    kind_of(v), NULL);
+                    io_yaml_kind(v), NULL);
     double from = 0, to = 0, step = 0, nn = 0;
     int have_from = 0, have_to = 0, have_step = 0, have_n = 0;
     void *it = NULL;
@@ -203,15 +151,16 @@ static int value_list(sctx *c, rr_sweep_dim *dm, int k, const char *shown, struc
     while ((p = fy_node_mapping_iterate(v, &it))) {
         char key[64];
         struct fy_node *kn = fy_node_pair_key(p), *val = fy_node_pair_value(p);
-        int kl = line_of(kn, line);
+        int kl = io_yaml_line(kn, line);
         char full[256];
-        if (!text_of(kn, key, sizeof key))
-            return fail(c, RR_EPARSE, kl, shown, "from, to, step or n", kind_of(kn), NULL);
+        if (io_yaml_text(kn, key, sizeof key))
+            return fail(c, RR_EPARSE, kl, shown, "from, to, step or n", io_yaml_kind(kn), NULL);
         snprintf(full, sizeof full, "%s.%s", shown, key);
         double x;
-        if (!num_of(val, &x))
-            return fail(c, RR_EPARSE, line_of(val, kl), full, "a finite number",
-                        text_of(val, text, sizeof text) ? text : kind_of(val), NULL);
+        if (num_of(val, &x) != RR_OK)
+            return fail(c, RR_EPARSE, io_yaml_line(val, kl), full, "a finite number",
+                        io_yaml_text(val, text, sizeof text) == RR_OK ? text : io_yaml_kind(val),
+                        NULL);
         if (!strcmp(key, "from"))
             from = x, have_from = 1;
         else if (!strcmp(key, "to"))
@@ -227,7 +176,7 @@ static int value_list(sctx *c, rr_sweep_dim *dm, int k, const char *shown, struc
         if (!strcmp(key, "n") && (x < 1 || x > 1e6 || x != floor(x)))
             return fail(c, RR_ERANGE, kl, full, "a whole number from 1 to 1000000", text, NULL);
     }
-    int vl = line_of(v, line);
+    int vl = io_yaml_line(v, line);
     if (!have_from || !have_to || have_step == have_n)
         return fail(c, RR_EPARSE, vl, shown, "from, to and exactly one of step and n", NULL, NULL);
     long count;
@@ -269,7 +218,7 @@ static int value_list(sctx *c, rr_sweep_dim *dm, int k, const char *shown, struc
 
 static int parse_vary(sctx *c, struct fy_node *v, int line) {
     if (!v || !fy_node_is_mapping(v))
-        return fail(c, RR_EPARSE, line, "vary", "a mapping key: values", kind_of(v), NULL);
+        return fail(c, RR_EPARSE, line, "vary", "a mapping key: values", io_yaml_kind(v), NULL);
     void *it = NULL;
     struct fy_node_pair *p;
     if (!fy_node_mapping_item_count(v))
@@ -277,9 +226,9 @@ static int parse_vary(sctx *c, struct fy_node *v, int line) {
     while ((p = fy_node_mapping_iterate(v, &it))) {
         char key[RR_SWEEP_KEY_LEN], shown[RR_SWEEP_KEY_LEN + 8];
         struct fy_node *kn = fy_node_pair_key(p);
-        int kl = line_of(kn, line);
-        if (!text_of(kn, key, sizeof key))
-            return fail(c, RR_EPARSE, kl, "vary", "a scene key", kind_of(kn), NULL);
+        int kl = io_yaml_line(kn, line);
+        if (io_yaml_text(kn, key, sizeof key))
+            return fail(c, RR_EPARSE, kl, "vary", "a scene key", io_yaml_kind(kn), NULL);
         snprintf(shown, sizeof shown, "vary.%s", key);
         rr_sweep_dim *dm = new_dim(c, RR_SWEEP_VARY, kl);
         if (!dm)
@@ -297,7 +246,7 @@ static int parse_vary(sctx *c, struct fy_node *v, int line) {
 static int parse_zip(sctx *c, struct fy_node *v, int line) {
     if (!v || !fy_node_is_mapping(v) || !fy_node_mapping_item_count(v))
         return fail(c, RR_EPARSE, line, "zip", "a mapping key: values (keys varied together)",
-                    kind_of(v), NULL);
+                    io_yaml_kind(v), NULL);
     rr_sweep_dim *dm = new_dim(c, RR_SWEEP_ZIP, line);
     if (!dm)
         return RR_ERANGE;
@@ -307,9 +256,9 @@ static int parse_zip(sctx *c, struct fy_node *v, int line) {
     while ((p = fy_node_mapping_iterate(v, &it))) {
         char key[RR_SWEEP_KEY_LEN];
         struct fy_node *kn = fy_node_pair_key(p);
-        int kl = line_of(kn, line);
-        if (!text_of(kn, key, sizeof key))
-            return fail(c, RR_EPARSE, kl, "zip", "a scene key", kind_of(kn), NULL);
+        int kl = io_yaml_line(kn, line);
+        if (io_yaml_text(kn, key, sizeof key))
+            return fail(c, RR_EPARSE, kl, "zip", "a scene key", io_yaml_kind(kn), NULL);
         if (add_key(c, dm, key, kl) < 0)
             return RR_EPARSE;
     }
@@ -327,7 +276,7 @@ static int parse_zip(sctx *c, struct fy_node *v, int line) {
 static int parse_cases(sctx *c, struct fy_node *v, int line) {
     if (!v || !fy_node_is_sequence(v) || !fy_node_sequence_item_count(v))
         return fail(c, RR_EPARSE, line, "cases", "a list of override maps (key: value)",
-                    v && fy_node_is_sequence(v) ? "an empty list" : kind_of(v), NULL);
+                    v && fy_node_is_sequence(v) ? "an empty list" : io_yaml_kind(v), NULL);
     rr_sweep_dim *dm = new_dim(c, RR_SWEEP_CASES, line);
     if (!dm)
         return RR_ERANGE;
@@ -335,18 +284,18 @@ static int parse_cases(sctx *c, struct fy_node *v, int line) {
     void *it = NULL;
     struct fy_node *item;
     while ((item = fy_node_sequence_iterate(v, &it))) {
-        int il = line_of(item, line);
+        int il = io_yaml_line(item, line);
         if (!fy_node_is_mapping(item) || !fy_node_mapping_item_count(item))
             return fail(c, RR_EPARSE, il, "cases", "an override map key: value per case",
-                        kind_of(item), NULL);
+                        io_yaml_kind(item), NULL);
         void *it2 = NULL;
         struct fy_node_pair *p;
         while ((p = fy_node_mapping_iterate(item, &it2))) {
             char key[RR_SWEEP_KEY_LEN];
             struct fy_node *kn = fy_node_pair_key(p);
-            int kl = line_of(kn, il);
-            if (!text_of(kn, key, sizeof key))
-                return fail(c, RR_EPARSE, kl, "cases", "a scene key", kind_of(kn), NULL);
+            int kl = io_yaml_line(kn, il);
+            if (io_yaml_text(kn, key, sizeof key))
+                return fail(c, RR_EPARSE, kl, "cases", "a scene key", io_yaml_kind(kn), NULL);
             int k;
             for (k = 0; k < dm->nkeys; k++)
                 if (!strcmp(dm->keys[k], key))
@@ -365,19 +314,20 @@ static int parse_cases(sctx *c, struct fy_node *v, int line) {
         while ((p = fy_node_mapping_iterate(item, &it2))) {
             char key[RR_SWEEP_KEY_LEN], text[512], shown[RR_SWEEP_KEY_LEN + 24];
             struct fy_node *kn = fy_node_pair_key(p), *val = fy_node_pair_value(p);
-            text_of(kn, key, sizeof key);
+            if (io_yaml_text(kn, key, sizeof key) != RR_OK)
+                continue; /* cannot happen: the first pass over the cases checked every key */
             int k;
             for (k = 0; k < dm->nkeys; k++)
                 if (!strcmp(dm->keys[k], key))
                     break;
-            int vl = line_of(val, line_of(kn, line));
+            int vl = io_yaml_line(val, io_yaml_line(kn, line));
             snprintf(shown, sizeof shown, "cases[%d].%s", r, key);
             if (dm->cell[(size_t)r * (size_t)dm->nkeys + (size_t)k])
                 return fail(c, RR_EPARSE, vl, shown, "each key once per case", "a second time",
                             NULL);
-            if (!val || !fy_node_is_scalar(val) || is_null_scalar(val) ||
-                !text_of(val, text, sizeof text))
-                return fail(c, RR_EPARSE, vl, shown, "a scalar value", kind_of(val), NULL);
+            if (!val || !fy_node_is_scalar(val) || io_yaml_is_null(val) ||
+                io_yaml_text(val, text, sizeof text))
+                return fail(c, RR_EPARSE, vl, shown, "a scalar value", io_yaml_kind(val), NULL);
             if ((st = set_cell(dm, r, k, text, vl)))
                 return st;
         }
@@ -387,7 +337,8 @@ static int parse_cases(sctx *c, struct fy_node *v, int line) {
 
 static int parse_sample(sctx *c, struct fy_node *v, int line) {
     if (!v || !fy_node_is_mapping(v))
-        return fail(c, RR_EPARSE, line, "sample", "a mapping {n, seed, ranges}", kind_of(v), NULL);
+        return fail(c, RR_EPARSE, line, "sample", "a mapping {n, seed, ranges}", io_yaml_kind(v),
+                    NULL);
     rr_sweep_dim *dm = new_dim(c, RR_SWEEP_SAMPLE, line);
     if (!dm)
         return RR_ERANGE;
@@ -399,10 +350,10 @@ static int parse_sample(sctx *c, struct fy_node *v, int line) {
     while ((p = fy_node_mapping_iterate(v, &it))) {
         char key[64], text[128];
         struct fy_node *kn = fy_node_pair_key(p), *val = fy_node_pair_value(p);
-        int kl = line_of(kn, line);
+        int kl = io_yaml_line(kn, line);
         char full[96];
-        if (!text_of(kn, key, sizeof key))
-            return fail(c, RR_EPARSE, kl, "sample", "n, seed or ranges", kind_of(kn), NULL);
+        if (io_yaml_text(kn, key, sizeof key))
+            return fail(c, RR_EPARSE, kl, "sample", "n, seed or ranges", io_yaml_kind(kn), NULL);
         snprintf(full, sizeof full, "sample.%s", key);
         if (!strcmp(key, "ranges")) {
             ranges = val;
@@ -412,12 +363,13 @@ static int parse_sample(sctx *c, struct fy_node *v, int line) {
         double x;
         if (strcmp(key, "n") && strcmp(key, "seed"))
             return fail(c, RR_EPARSE, kl, full, "n, seed or ranges", key, "unknown key");
-        if (!num_of(val, &x) || x != floor(x) || x < (key[0] == 'n' ? 1 : 0) ||
+        if (num_of(val, &x) != RR_OK || x != floor(x) || x < (key[0] == 'n' ? 1 : 0) ||
             x > (key[0] == 'n' ? 1e6 : 9007199254740992.0))
-            return fail(c, RR_ERANGE, line_of(val, kl), full,
+            return fail(c, RR_ERANGE, io_yaml_line(val, kl), full,
                         key[0] == 'n' ? "a whole number from 1 to 1000000"
                                       : "a whole number from 0 to 2^53",
-                        text_of(val, text, sizeof text) ? text : kind_of(val), NULL);
+                        io_yaml_text(val, text, sizeof text) == RR_OK ? text : io_yaml_kind(val),
+                        NULL);
         if (key[0] == 'n')
             n = x;
         else
@@ -431,14 +383,14 @@ static int parse_sample(sctx *c, struct fy_node *v, int line) {
                     NULL);
     if (!fy_node_is_mapping(ranges) || !fy_node_mapping_item_count(ranges))
         return fail(c, RR_EPARSE, ranges_line, "sample.ranges", "a mapping key: {from, to}",
-                    kind_of(ranges), NULL);
+                    io_yaml_kind(ranges), NULL);
     it = NULL;
     while ((p = fy_node_mapping_iterate(ranges, &it))) {
         char key[RR_SWEEP_KEY_LEN], full[RR_SWEEP_KEY_LEN + 24];
         struct fy_node *kn = fy_node_pair_key(p), *val = fy_node_pair_value(p);
-        int kl = line_of(kn, ranges_line);
-        if (!text_of(kn, key, sizeof key))
-            return fail(c, RR_EPARSE, kl, "sample.ranges", "a scene key", kind_of(kn), NULL);
+        int kl = io_yaml_line(kn, ranges_line);
+        if (io_yaml_text(kn, key, sizeof key))
+            return fail(c, RR_EPARSE, kl, "sample.ranges", "a scene key", io_yaml_kind(kn), NULL);
         int k = add_key(c, dm, key, kl);
         if (k < 0)
             return RR_EPARSE;
@@ -448,12 +400,12 @@ static int parse_sample(sctx *c, struct fy_node *v, int line) {
                                 : NULL;
         struct fy_node *t =
             val && fy_node_is_mapping(val) ? fy_node_mapping_lookup_by_string(val, "to", 2) : NULL;
-        if (!f || !t || fy_node_mapping_item_count(val) != 2 || !num_of(f, &dm->lo[k]) ||
-            !num_of(t, &dm->hi[k]))
-            return fail(c, RR_EPARSE, line_of(val, kl), full, "{from: number, to: number}",
-                        kind_of(val), NULL);
+        if (!f || !t || fy_node_mapping_item_count(val) != 2 || num_of(f, &dm->lo[k]) != RR_OK ||
+            num_of(t, &dm->hi[k]) != RR_OK)
+            return fail(c, RR_EPARSE, io_yaml_line(val, kl), full, "{from: number, to: number}",
+                        io_yaml_kind(val), NULL);
         if (!(dm->lo[k] < dm->hi[k]))
-            return fail(c, RR_ERANGE, line_of(val, kl), full, "from < to", NULL, NULL);
+            return fail(c, RR_ERANGE, io_yaml_line(val, kl), full, "from < to", NULL, NULL);
     }
     dm->seed = (uint64_t)seed;
     /* rr_sweep fills the cells (Latin hypercube); their line is the range's */
@@ -464,7 +416,7 @@ static int parse_search(sctx *c, struct fy_node *v, int line) {
     rr_sweep_spec *sp = c->sp;
     if (!v || !fy_node_is_mapping(v))
         return fail(c, RR_EPARSE, line, "search", "a mapping {key, from, to, tol, criterion}",
-                    kind_of(v), NULL);
+                    io_yaml_kind(v), NULL);
     sp->search.line = line;
     int have = 0;
     void *it = NULL;
@@ -472,15 +424,15 @@ static int parse_search(sctx *c, struct fy_node *v, int line) {
     while ((p = fy_node_mapping_iterate(v, &it))) {
         char key[64], text[256], full[96];
         struct fy_node *kn = fy_node_pair_key(p), *val = fy_node_pair_value(p);
-        int kl = line_of(kn, line);
-        if (!text_of(kn, key, sizeof key))
-            return fail(c, RR_EPARSE, kl, "search", "key, from, to, tol or criterion", kind_of(kn),
-                        NULL);
+        int kl = io_yaml_line(kn, line);
+        if (io_yaml_text(kn, key, sizeof key))
+            return fail(c, RR_EPARSE, kl, "search", "key, from, to, tol or criterion",
+                        io_yaml_kind(kn), NULL);
         snprintf(full, sizeof full, "search.%s", key);
-        int vl = line_of(val, kl);
+        int vl = io_yaml_line(val, kl);
         if (!strcmp(key, "key") || !strcmp(key, "criterion")) {
-            if (!text_of(val, text, sizeof text) || is_null_scalar(val))
-                return fail(c, RR_EPARSE, vl, full, "a name", kind_of(val), NULL);
+            if (io_yaml_text(val, text, sizeof text) || io_yaml_is_null(val))
+                return fail(c, RR_EPARSE, vl, full, "a name", io_yaml_kind(val), NULL);
             if (key[0] == 'k') {
                 rr_diag kd;
                 rr_diag_clear(&kd);
@@ -502,16 +454,17 @@ static int parse_search(sctx *c, struct fy_node *v, int line) {
         if (!bit)
             return fail(c, RR_EPARSE, kl, full, "key, from, to, tol or criterion", key,
                         "unknown key");
-        if (!num_of(val, &x))
+        if (num_of(val, &x) != RR_OK)
             return fail(c, RR_EPARSE, vl, full, "a finite number",
-                        text_of(val, text, sizeof text) ? text : kind_of(val), NULL);
+                        io_yaml_text(val, text, sizeof text) == RR_OK ? text : io_yaml_kind(val),
+                        NULL);
         if (bit == 4)
             sp->search.from = x;
         else if (bit == 8)
             sp->search.to = x;
         else if (!(x > 0))
             return fail(c, RR_ERANGE, vl, full, "a tolerance > 0",
-                        text_of(val, text, 64) ? text : "", NULL);
+                        io_yaml_text(val, text, 64) == RR_OK ? text : "", NULL);
         else
             sp->search.tol = x;
         have |= bit;
@@ -539,15 +492,15 @@ static int parse_metrics(sctx *c, struct fy_node *v, int line) {
     rr_sweep_spec *sp = c->sp;
     if (!v || !fy_node_is_sequence(v) || !fy_node_sequence_item_count(v))
         return fail(c, RR_EPARSE, line, "metrics", "a list of metric names",
-                    v && fy_node_is_sequence(v) ? "an empty list" : kind_of(v), NULL);
+                    v && fy_node_is_sequence(v) ? "an empty list" : io_yaml_kind(v), NULL);
     void *it = NULL;
     struct fy_node *item;
     while ((item = fy_node_sequence_iterate(v, &it))) {
-        int il = line_of(item, line);
+        int il = io_yaml_line(item, line);
         if (sp->nmetrics >= RR_SWEEP_MAX_METRICS)
             return fail(c, RR_ERANGE, il, "metrics", "at most 48 metrics", NULL, NULL);
-        if (!text_of(item, sp->metrics[sp->nmetrics], sizeof sp->metrics[0]))
-            return fail(c, RR_EPARSE, il, "metrics", "a metric name", kind_of(item), NULL);
+        if (io_yaml_text(item, sp->metrics[sp->nmetrics], sizeof sp->metrics[0]))
+            return fail(c, RR_EPARSE, il, "metrics", "a metric name", io_yaml_kind(item), NULL);
         sp->metric_line[sp->nmetrics++] = il;
     }
     return RR_OK;
@@ -564,7 +517,7 @@ static int load_tree(sctx *c, struct fy_node *root) {
         struct fy_node_pair *p;
         while ((p = fy_node_mapping_iterate(root, &it)))
             if (fy_node_pair_value(p) == search)
-                search_line = line_of(fy_node_pair_key(p), 0);
+                search_line = io_yaml_line(fy_node_pair_key(p), 0);
         if ((st = parse_search(c, search, search_line)))
             return st;
     }
@@ -573,16 +526,17 @@ static int load_tree(sctx *c, struct fy_node *root) {
     while ((p = fy_node_mapping_iterate(root, &it))) {
         char key[64], text[512];
         struct fy_node *kn = fy_node_pair_key(p), *v = fy_node_pair_value(p);
-        int kl = line_of(kn, 0);
-        if (!text_of(kn, key, sizeof key))
-            return fail(c, RR_EPARSE, kl, NULL, "a top-level key", kind_of(kn), NULL);
+        int kl = io_yaml_line(kn, 0);
+        if (io_yaml_text(kn, key, sizeof key))
+            return fail(c, RR_EPARSE, kl, NULL, "a top-level key", io_yaml_kind(kn), NULL);
         if (!strcmp(key, "name") || !strcmp(key, "description") || !strcmp(key, "base")) {
-            if (!text_of(v, text, sizeof text) || is_null_scalar(v))
-                return fail(c, RR_EPARSE, line_of(v, kl), key, "a string", kind_of(v), NULL);
+            if (io_yaml_text(v, text, sizeof text) || io_yaml_is_null(v))
+                return fail(c, RR_EPARSE, io_yaml_line(v, kl), key, "a string", io_yaml_kind(v),
+                            NULL);
             if (key[0] == 'n') {
                 if (strlen(text) >= sizeof sp->name || !text[0] || strchr(text, '/') ||
                     strstr(text, ".."))
-                    return fail(c, RR_EPARSE, line_of(v, kl), key,
+                    return fail(c, RR_EPARSE, io_yaml_line(v, kl), key,
                                 "a name without / or .. (under 128 characters)", text, NULL);
                 snprintf(sp->name, sizeof sp->name, "%s", text);
             } else if (key[0] == 'd') {
@@ -594,8 +548,9 @@ static int load_tree(sctx *c, struct fy_node *root) {
                             ? snprintf(sp->base, sizeof sp->base, "%s", text)
                             : snprintf(sp->base, sizeof sp->base, "%s/%s", dir, text);
                 if (w < 0 || (size_t)w >= sizeof sp->base)
-                    return fail(c, RR_ERANGE, line_of(v, kl), key, "a shorter path", text, NULL);
-                sp->base_line = line_of(v, kl);
+                    return fail(c, RR_ERANGE, io_yaml_line(v, kl), key, "a shorter path", text,
+                                NULL);
+                sp->base_line = io_yaml_line(v, kl);
             }
         } else if (!strcmp(key, "vary")) {
             st = parse_vary(c, v, kl);
@@ -637,55 +592,23 @@ int rr_sweep_spec_load(const char *path, rr_sweep_spec *sp, rr_diag *d) {
     rr_diag_clear(d);
     snprintf(sp->path, sizeof sp->path, "%s", path);
     sctx c = {sp, d, sp->path};
-    struct stat sb;
-    if (stat(path, &sb) != 0) {
-        int e = errno;
-        rr_diag_set(d, path, 0, NULL, NULL, NULL, "cannot open: %s", strerror(e));
-        return e == ENOENT ? RR_ENOTFOUND : RR_EIO;
-    }
-    if (S_ISDIR(sb.st_mode))
-        return fail(&c, RR_EIO, 0, NULL, "a sweep file", "a directory", NULL);
-    if (sb.st_size == 0)
-        return fail(&c, RR_EPARSE, 0, NULL, "a YAML mapping", "an empty file", NULL);
-    int st = rr_file_sha256(path, sp->sha256, d);
-    if (st)
-        return st;
-    /* checked text only: libfyaml spins for ever on a '%' line with a byte that is not UTF-8 */
+    /* checked text only (io_yaml_read, io_yaml_build): libfyaml must never see bad bytes */
     char *text = NULL;
     size_t len = 0;
-    st = rr_text_load(path, RR_TEXT_MAX_BYTES, &text, &len, d);
-    if (st)
-        return st;
-    struct fy_diag_cfg dc;
-    fy_diag_cfg_default(&dc);
-    dc.fp = NULL;
-    dc.output_fn = NULL;
-    struct fy_diag *diag = fy_diag_create(&dc);
-    if (!diag) {
-        free(text);
-        return RR_ENOMEM;
-    }
-    fy_diag_set_collect_errors(diag, true);
-    struct fy_parse_cfg cfg;
-    memset(&cfg, 0, sizeof cfg);
-    cfg.flags = FYPCF_QUIET | FYPCF_COLLECT_DIAG;
-    cfg.diag = diag;
-    /* the document keeps pointers into text: freed after the document below */
-    struct fy_document *fyd = fy_document_build_from_string(&cfg, text, len);
-    if (!fyd) {
-        void *it = NULL;
-        struct fy_diag_error *e = fy_diag_errors_iterate(diag, &it);
-        st = fail(&c, RR_EPARSE, e ? e->line : 0, NULL, NULL, NULL,
-                  e && e->msg ? e->msg : "YAML syntax error");
-    } else if (!fy_document_root(fyd) || !fy_node_is_mapping(fy_document_root(fyd))) {
-        st = fail(&c, RR_EPARSE, line_of(fy_document_root(fyd), 0), NULL, "a YAML mapping",
-                  kind_of(fy_document_root(fyd)), NULL);
-    } else {
+    int st = io_yaml_read(path, "a sweep file", &text, &len, d);
+    if (st == RR_OK)
+        st = rr_file_sha256(path, sp->sha256, d);
+    struct fy_document *fyd = NULL;
+    io_yaml_error ye;
+    if (st == RR_OK && (st = io_yaml_build(text, len, &fyd, &ye)) == RR_EPARSE)
+        st = fail(&c, RR_EPARSE, ye.line, NULL, NULL, NULL,
+                  ye.msg[0] ? ye.msg : "YAML syntax error");
+    if (st == RR_OK)
+        st = io_yaml_root_mapping(fyd, path, d);
+    if (st == RR_OK)
         st = load_tree(&c, fy_document_root(fyd));
-    }
     if (fyd)
-        fy_document_destroy(fyd);
-    fy_diag_destroy(diag);
+        fy_document_destroy(fyd); /* before the text it points into */
     free(text);
     if (st != RR_OK)
         rr_sweep_spec_free(sp);
