@@ -28,3 +28,10 @@ if(TARGET rr_render)
   add_executable(bench_mesh ${CMAKE_CURRENT_SOURCE_DIR}/bench_mesh.c)
   target_link_libraries(bench_mesh PRIVATE rr_render rr_view rr_common rr_warnings rr_sanitize)
 endif()
+# bench_mesh_import: the default meshes loaded through the isolated child against in process
+# (not a test): build/bench/bench_mesh_import [--repeat 21]
+if(TARGET rr_render)
+  add_executable(bench_mesh_import ${CMAKE_CURRENT_SOURCE_DIR}/bench_mesh_import.c)
+  target_link_libraries(bench_mesh_import PRIVATE rr_render rr_view rr_common rr_warnings
+    rr_sanitize)
+endif()

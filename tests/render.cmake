@@ -36,3 +36,14 @@ if(TARGET rr_render AND TARGET rollreplay)
   rr_add_test(NAME test_rollover_cli SOURCES test_rollover_cli.c LIBS rr_io LABELS render cli sim
     TIMEOUT 240 ARGS $<TARGET_FILE:rollreplay> ENV ${RR_RENDER_TEST_ENV})
 endif()
+# Untrusted meshes (issue 14): crashing and runaway assimp imports are exit 2 naming the file and
+# the signal or limit (the import runs in a child process with resource limits).
+if(TARGET rr_render AND TARGET rollreplay)
+  rr_add_test(NAME test_mesh_untrusted SOURCES test_mesh_untrusted.c LIBS rr_render
+    LABELS render cli TIMEOUT 240 ARGS $<TARGET_FILE:rollreplay> ENV ${RR_RENDER_TEST_ENV})
+  # every file of Debian's assimp-testmodels: 0 signals, 0 limits reached (skipped when absent)
+  add_test(NAME test_mesh_sweep COMMAND test_mesh_untrusted sweep /usr/share/assimp/models
+    WORKING_DIRECTORY ${RR_SOURCE_DIR})
+  set_tests_properties(test_mesh_sweep PROPERTIES LABELS "render;slow" TIMEOUT 1200
+    SKIP_RETURN_CODE 77 ENVIRONMENT "RR_SOURCE_DIR=${RR_SOURCE_DIR};${RR_RENDER_TEST_ENV}")
+endif()

@@ -53,7 +53,15 @@ typedef struct rr_mesh_opts {
     int body_color_set;          /* 1: body_color for the parts without a colour of their own */
     float body_color[3];         /* linear RGB (default: the default body's paint) */
     int max_triangles;           /* > 0: simplify to at most this many (meshoptimizer) */
+    /* Mesh files are untrusted: assimp reads them in a child process with these limits, and a
+     * crash or a limit reached is an error naming the file and the signal or limit. */
+    int import_mem_mib;    /* address space the import may add, MiB (default RR_MESH_IMPORT_MIB) */
+    int import_cpu_s;      /* CPU seconds (default RR_MESH_IMPORT_CPU_S); wall: 3x + 10 s */
+    int import_in_process; /* 1: no child (benchmarks, debuggers; trusted files only) */
 } rr_mesh_opts;
+
+#define RR_MESH_IMPORT_MIB 2048
+#define RR_MESH_IMPORT_CPU_S 60
 
 void rr_mesh_opts_default(rr_mesh_opts *o);
 /* Parses an axes name as above into 3 axis codes (0 +x, 1 -x, 2 +y, 3 -y, 4 +z, 5 -z: the file

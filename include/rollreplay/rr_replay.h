@@ -98,6 +98,8 @@ typedef struct rr_replay_opts {
     const char *mesh_units;         /* nullable: m; mm, cm, in (with mesh_placement own) */
     int mesh_placement;             /* 0 fit to the vehicle (default), 1 own (as modelled) */
     int mesh_max_triangles;         /* body triangle budget (default 20000; 0: none) */
+    int mesh_import_mib;            /* address space a mesh import may add (0: 2048 MiB) */
+    int mesh_import_cpu_s;          /* CPU seconds of a mesh import (0: 60) */
     const char *body_color;         /* nullable: paint of parts without colour ("R,G,B", #hex) */
     int wheels;                     /* 0: no wheels drawn (a body with its own); default 1 */
     int png;                        /* 1: write the PNG sequence (default 1; 0 needs a video) */

@@ -65,6 +65,9 @@ static void usage_options(FILE *f) {
             "  --mesh-units U      m (default), mm, cm or in, with --mesh-placement own\n"
             "  --mesh-budget N     simplify the body to at most N triangles (default 20000;\n"
             "                      0: never)\n"
+            "  --mesh-memory MIB   address space a mesh import may add (default 2048); mesh\n"
+            "                      files are read in a child process under these limits\n"
+            "  --mesh-cpu S        CPU seconds a mesh import may take (default 60)\n"
             "  --body-color C      paint of body parts without a colour: R,G,B or #rrggbb\n"
             "  --no-wheels         draw no wheels (a body mesh with its own)\n"
             "  --video FILE        also encode FILE (.mp4, .webm, .gif) with ffmpeg\n"
@@ -273,6 +276,14 @@ static int parse_args(int argc, char **argv, int is_run, render_args *a) {
                 (ro->mesh_max_triangles > 0 && ro->mesh_max_triangles < 100))
                 return rr_cli_bad_value(NULL, o, v, "0 or a triangle count >= 100");
             a->given |= RR_REPLAY_GIVEN_MESH_BUDGET;
+        } else if (!strcmp(o, "--mesh-memory")) {
+            NEED_VALUE();
+            if (!rr_cli_parse_int(v, 16, 1048576, &ro->mesh_import_mib))
+                return rr_cli_bad_value(NULL, o, v, "MiB, an integer 16..1048576");
+        } else if (!strcmp(o, "--mesh-cpu")) {
+            NEED_VALUE();
+            if (!rr_cli_parse_int(v, 1, 86400, &ro->mesh_import_cpu_s))
+                return rr_cli_bad_value(NULL, o, v, "seconds, an integer 1..86400");
         } else if (!strcmp(o, "--body-color")) {
             NEED_VALUE();
             float rgb[3];

@@ -495,6 +495,9 @@ int rr_renderer_create(rr_renderer **out, const rr_render_opts *o, const rr_view
         }
         rr_mesh_opts_default(&wo);
         wo.max_triangles = 0;
+        wo.import_mem_mib = bo.import_mem_mib;
+        wo.import_cpu_s = bo.import_cpu_s;
+        wo.import_in_process = bo.import_in_process;
         if (o->wheel_mesh) {
             wo.axes = r->o.mesh.axes;
             wo.units = r->o.mesh.units;

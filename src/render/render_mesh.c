@@ -1,7 +1,8 @@
 /* render_mesh.c - vehicle meshes through assimp (glTF 2.0, OBJ, STL and whatever else it reads):
  * the triangles, normals and material colours as the file holds them, with what the file says of
  * its axes and unit (render_mesh.h). Axes, placement, colour, normals and simplification are
- * render_mesh_prep.c's. No GL here. */
+ * render_mesh_prep.c's; render_mesh_child.c runs this in a child process with resource limits, as
+ * mesh files are untrusted input. No GL here. */
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
@@ -84,17 +85,21 @@ static int meta_axis(const struct aiScene *sc, const char *axis_key, const char 
     return 2 * (int)axis + (sign < 0 ? 1 : 0);
 }
 
-int render_mesh_import(const char *path, const char *what, mesh_raw *raw, rr_diag *d) {
+int render_mesh_import_here(const char *path, const char *what, mesh_raw *raw, rr_diag *d) {
     memset(raw, 0, sizeof *raw);
     raw->meta_up = raw->meta_front = -1;
     if (!path || !*path || access(path, R_OK) != 0) {
         rr_diag_set(d, path, 0, what, "a readable mesh file", "no such file", NULL);
         return RR_ENOTFOUND;
     }
-    /* normals are not generated here: a mesh without them gets flat ones after placement */
+    /* normals are not generated here: a mesh without them gets flat ones after placement. The
+     * structure is validated before any other step (assimp runs it first): it turns importer
+     * output that would crash PreTransformVertices (dangling node or mesh indices) into an
+     * error. What no flag catches is render_mesh_child.c's. */
     const struct aiScene *sc =
-        aiImportFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                               aiProcess_PreTransformVertices | aiProcess_SortByPType);
+        aiImportFile(path, aiProcess_ValidateDataStructure | aiProcess_Triangulate |
+                               aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
+                               aiProcess_SortByPType);
     if (!sc) {
         rr_diag_set(d, path, 0, what, "a mesh file assimp can read", NULL, "%s",
                     aiGetErrorString());

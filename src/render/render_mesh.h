@@ -17,10 +17,19 @@ typedef struct mesh_raw {
     double meta_unit;          /* UnitScaleFactor to metres (0: none) */
 } mesh_raw;
 
-/* Reads path with assimp (triangulated, vertices joined, scene graph transforms applied) into
- * raw. Returns RR_OK, RR_ENOTFOUND, RR_EPARSE (unreadable, no triangles) or RR_ENOMEM with d
- * naming the file; on failure raw is empty. what names the role in messages ("body mesh"). */
-int render_mesh_import(const char *path, const char *what, mesh_raw *raw, rr_diag *d);
+/* Reads path with assimp (structure validated, triangulated, vertices joined, scene graph
+ * transforms applied) into raw, in this process. Returns RR_OK, RR_ENOTFOUND, RR_EPARSE
+ * (unreadable, no triangles) or RR_ENOMEM with d naming the file; on failure raw is empty. what
+ * names the role in messages ("body mesh"). */
+int render_mesh_import_here(const char *path, const char *what, mesh_raw *raw, rr_diag *d);
+
+/* The same in a child process (render_mesh_child.c) under the limits of mo (address space beyond
+ * the parent's, CPU seconds; wall clock 3 x that + 10 s), the result handed back over a
+ * pipe and checked (counts, indices, finite positions). A child that dies on a signal or runs
+ * past a limit is RR_EPARSE with d naming the file and the signal or limit; a child stopped by
+ * SIGINT/SIGTERM is RR_EINTERRUPTED. mo->import_in_process calls render_mesh_import_here. */
+int render_mesh_import(const char *path, const char *what, const rr_mesh_opts *mo, mesh_raw *raw,
+                       rr_diag *d);
 void render_mesh_raw_free(mesh_raw *raw);
 
 #endif

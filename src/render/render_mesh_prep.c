@@ -25,6 +25,8 @@ void rr_mesh_opts_default(rr_mesh_opts *o) {
     memset(o, 0, sizeof *o);
     o->placement = RR_MESH_FIT;
     o->max_triangles = DEFAULT_BUDGET;
+    o->import_mem_mib = RR_MESH_IMPORT_MIB;
+    o->import_cpu_s = RR_MESH_IMPORT_CPU_S;
     memcpy(o->body_color, default_paint, sizeof o->body_color);
 }
 
@@ -406,7 +408,7 @@ int rr_mesh_load(rr_mesh *m, const char *path, rr_mesh_role role, const rr_view_
         return RR_EINVAL;
     }
     mesh_raw raw;
-    int st = render_mesh_import(path, what, &raw, d);
+    int st = render_mesh_import(path, what, mo, &raw, d);
     if (st)
         return st;
     rep->triangles_file = (int)raw.ntris;

@@ -45,6 +45,8 @@ int rr_replay_painter_create(rr_replay_painter **out, const rr_replay_opts *o, c
     ro.mesh.units = o->mesh_units;
     ro.mesh.placement = o->mesh_placement ? RR_MESH_OWN : RR_MESH_FIT;
     ro.mesh.max_triangles = o->mesh_max_triangles;
+    ro.mesh.import_mem_mib = o->mesh_import_mib;
+    ro.mesh.import_cpu_s = o->mesh_import_cpu_s;
     ro.wheels = o->wheels;
     int st;
     if (o->body_color) {
