@@ -1,8 +1,8 @@
 /* bench_mesh_import.c - what isolating the mesh import costs (issue 14): rr_mesh_load of the
  * default body and wheel (assets/vehicle/sedan_body.gltf, wheel.gltf) and of their OBJ twins,
  * in a child process with resource limits (the default) against in this process
- * (import_in_process), interleaved, the median of --repeat loads each. Prints ms per load and the ratio. Not a test; run from the
- * source root: build/bench/bench_mesh_import [--repeat 21] */
+ * (import_in_process), interleaved, the median of --repeat loads each. Prints ms per load and the
+ * ratio. Not a test; run from the source root: build/bench/bench_mesh_import [--repeat 21] */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

@@ -12,8 +12,8 @@
  * "test_mesh_untrusted sweep DIR" (ctest test_mesh_sweep, label slow): every file under DIR
  * (assimp-testmodels) through rr_mesh_load as a body and as a wheel: each must load or be a clean
  * error; no importer may die on a signal or run past the CPU or wall-clock limit (refusals at
- * the memory limit are counted: invalid/OutOfMemory.off is meant to reach it). Exit 77 (skipped) when DIR is
- * absent. argv[1]: rollreplay (first mode). */
+ * the memory limit are counted: invalid/OutOfMemory.off is meant to reach it). Exit 77 (skipped)
+ * when DIR is absent. argv[1]: rollreplay (first mode). */
 #define _GNU_SOURCE
 #include <dirent.h>
 #include <errno.h>
@@ -39,10 +39,10 @@ static const char *exe;
 static char dir[400], traj[600];
 
 typedef struct run_result {
-    int status;      /* exit status, or 128 + signal */
-    long maxrss_kb;  /* the command's peak RSS, its children included */
+    int status;     /* exit status, or 128 + signal */
+    long maxrss_kb; /* the command's peak RSS, its children included */
     double wall_s;
-    char err[8192];  /* stderr */
+    char err[8192]; /* stderr */
 } run_result;
 
 /* runs rollreplay with args (NULL-terminated), stdout to /dev/null, stderr captured */
@@ -99,8 +99,8 @@ static void render_with(run_result *r, const char *opt, const char *val, const c
     char cmd[800];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", out);
     RR_CHECK(system(cmd) == 0);
-    const char *args[] = {"render", traj, "-o", out, "--size", "64x36", "--quiet", "--no-keyframes",
-                          opt,      val,  opt2, val2, NULL};
+    const char *args[] = {"render",         traj, "-o", out,  "--size", "64x36", "--quiet",
+                          "--no-keyframes", opt,  val,  opt2, val2,     NULL};
     run(r, args);
 }
 
@@ -295,8 +295,8 @@ static int sweep(const char *root) {
         fprintf(stderr,
                 "  %s: %d files, %d loaded, %d refused (%d at the memory limit), %d signals, "
                 "%d timeouts\n",
-                k ? "wheel" : "body ", cs[k]->files, cs[k]->loaded, cs[k]->refused,
-                cs[k]->memory, cs[k]->signals, cs[k]->timeouts);
+                k ? "wheel" : "body ", cs[k]->files, cs[k]->loaded, cs[k]->refused, cs[k]->memory,
+                cs[k]->signals, cs[k]->timeouts);
     RR_CHECK(body.files > 0);
     RR_CHECK(body.loaded > 0);
     RR_CHECK(body.signals == 0 && wheel.signals == 0);

@@ -8,8 +8,8 @@
  *   - RLIMIT_AS: the parent's address space at fork time plus mo->import_mem_mib (so the limit
  *     means "what the import may add", also under ASan, whose shadow is reserved up front);
  *   - RLIMIT_CPU: mo->import_cpu_s (SIGXCPU), the hard limit a second later (SIGKILL);
- *   - a wall-clock limit in the parent (3 x CPU + 10 s: a file that blocks, like a FIFO, on a loaded machine), after
- *     which the child is killed;
+ *   - a wall-clock limit in the parent (3 x CPU + 10 s: a file that blocks, like a FIFO, on a
+ * loaded machine), after which the child is killed;
  *   - RLIMIT_CORE 0 and RLIMIT_FSIZE 0 (a crash leaves no core file, the import writes nothing),
  *     stdin/stdout on /dev/null, stderr into a pipe whose last line goes into the message, every
  *     other descriptor closed, default signal dispositions.
@@ -203,8 +203,8 @@ static int take_reply(const char *path, const char *what, const unsigned char *b
     for (size_t i = 0; i < nv; i++) {
         const float *v = raw->vert + i * 9;
         if (!isfinite(v[0]) || !isfinite(v[1]) || !isfinite(v[2])) {
-            rr_diag_set(d, path, 0, what, "finite vertex positions", "a position that is not finite",
-                        "vertex %zu", i);
+            rr_diag_set(d, path, 0, what, "finite vertex positions",
+                        "a position that is not finite", "vertex %zu", i);
             render_mesh_raw_free(raw);
             return RR_EPARSE;
         }
@@ -343,11 +343,13 @@ int render_mesh_import(const char *path, const char *what, const rr_mesh_opts *m
         rr_diag_set(d, path, 0, what, NULL, NULL, "poll: %s", strerror(errno));
     else if (timed_out)
         rr_diag_set(d, path, 0, what, "an import within the wall-clock limit",
-                    "an importer still running", "stopped after %.0f s (limits: %d CPU s, wall "
-                    "3 x CPU + 10 s)%s", wall_s, cpu_s, tail);
+                    "an importer still running",
+                    "stopped after %.0f s (limits: %d CPU s, wall "
+                    "3 x CPU + 10 s)%s",
+                    wall_s, cpu_s, tail);
     else if (over)
-        rr_diag_set(d, path, 0, what, "a mesh within the import memory limit",
-                    "a larger reply", "over %d MiB%s", mib, tail);
+        rr_diag_set(d, path, 0, what, "a mesh within the import memory limit", "a larger reply",
+                    "over %d MiB%s", mib, tail);
     else if (WIFSIGNALED(ws) && (WTERMSIG(ws) == SIGINT || WTERMSIG(ws) == SIGTERM)) {
         rr_diag_set(d, path, 0, what, NULL, NULL, "import stopped by %s",
                     sig_name(WTERMSIG(ws), sig, sizeof sig));
@@ -367,7 +369,8 @@ int render_mesh_import(const char *path, const char *what, const rr_mesh_opts *m
              ((const reply_hdr *)(const void *)buf)->magic != REPLY_MAGIC) {
         int oom = said_out_of_memory(text);
         rr_diag_set(d, path, 0, what,
-                    oom ? "an import within the address-space limit" : "a mesh file assimp can read",
+                    oom ? "an import within the address-space limit"
+                        : "a mesh file assimp can read",
                     oom ? "an importer out of memory" : "an importer that gave no result",
                     "exit status %d%s%s", WIFEXITED(ws) ? WEXITSTATUS(ws) : -1,
                     oom ? " at the limit" : "", tail);
