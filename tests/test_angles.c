@@ -6,12 +6,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/wait.h>
 
 #include "rollreplay/rr_io.h"
 #include "rollreplay/rr_video.h"
 #include "rollreplay/rr_view.h"
 #include "rr_test.h"
+#include "rr_test_cli.h"
 
 static const char *exe;
 static char dir[1024];
@@ -20,26 +20,7 @@ static int sh(const char *fmt, const char *a, const char *b) {
     char args[4096], cmd[8192];
     snprintf(args, sizeof args, fmt, a, b);
     snprintf(cmd, sizeof cmd, "'%s' %s --quiet >/dev/null 2>&1", exe, args);
-    int st = system(cmd);
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
-static char *slurp(const char *dir_, const char *name) {
-    char p[1400];
-    snprintf(p, sizeof p, "%s/%s", dir_, name);
-    FILE *f = fopen(p, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *b = calloc(1, (size_t)n + 1);
-    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) {
-        free(b);
-        b = NULL;
-    }
-    fclose(f);
-    return b;
+    return rr_test_sh(cmd);
 }
 
 /* number of pixels that differ between two PNGs of the same size (-1 if unreadable) */
@@ -70,12 +51,14 @@ static void test_trajectory_and_frames(void) {
     RR_CHECK(sh(args, rad, " --set render.angles=rad") == 0);
 
     /* the trajectory records the scene's choice; the default is degrees */
-    char *ta = slurp(deg, "trajectory.csv"), *tb = slurp(rad, "trajectory.csv");
+    char *ta = rr_test_slurp_in(deg, "trajectory.csv", NULL),
+         *tb = rr_test_slurp_in(rad, "trajectory.csv", NULL);
     RR_CHECK(ta && strstr(ta, "\n# angles = deg\n"));
     RR_CHECK(tb && strstr(tb, "\n# angles = rad\n"));
     free(ta);
     free(tb);
-    char *ja = slurp(deg, "frames.json"), *jb = slurp(rad, "frames.json");
+    char *ja = rr_test_slurp_in(deg, "frames.json", NULL),
+         *jb = rr_test_slurp_in(rad, "frames.json", NULL);
     RR_CHECK(ja && strstr(ja, "\"angles\": \"deg\""));
     RR_CHECK(jb && strstr(jb, "\"angles\": \"rad\""));
     free(ja);
@@ -95,7 +78,7 @@ static void test_trajectory_and_frames(void) {
     snprintf(tpath, sizeof tpath, "%s/trajectory.csv", deg);
     snprintf(args, sizeof args, "render '%%s' -o '%%s' %s --angles rad --no-keyframes", common);
     RR_CHECK(sh(args, tpath, over) == 0);
-    char *jo = slurp(over, "frames.json");
+    char *jo = rr_test_slurp_in(over, "frames.json", NULL);
     RR_CHECK(jo && strstr(jo, "\"angles\": \"rad\""));
     free(jo);
     snprintf(fa, sizeof fa, "%s/frames/frame_000000.png", over);
@@ -137,7 +120,7 @@ static void test_figures(void) {
              0);
     RR_CHECK(sh("figures '%s' -c phi -f png --dpi 50 --size 4x3 --report R.md -o '%s'", rad, fr) ==
              0);
-    char *ra = slurp(fd, "R.md"), *rb = slurp(fr, "R.md");
+    char *ra = rr_test_slurp_in(fd, "R.md", NULL), *rb = rr_test_slurp_in(fr, "R.md", NULL);
     RR_CHECK(ra && strstr(ra, "Angles in degrees."));
     RR_CHECK(rb && strstr(rb, "Angles in radians."));
     free(ra);
@@ -154,11 +137,7 @@ int main(int argc, char **argv) {
         return 2;
     }
     exe = argv[1];
-    const char *b = getenv("RR_BUILD_DIR");
-    snprintf(dir, sizeof dir, "%s/test_angles", b ? b : ".");
-    char cmd[2200];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s' && mkdir -p '%s'", dir, dir);
-    RR_CHECK(system(cmd) == 0);
+    RR_CHECK(rr_test_workdir("test_angles", dir, sizeof dir) == 0);
     RR_RUN(test_trajectory_and_frames);
     RR_RUN(test_keyframe_captions);
     RR_RUN(test_figures);

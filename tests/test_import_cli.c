@@ -7,9 +7,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/wait.h>
 
 #include "rr_test.h"
+#include "rr_test_cli.h"
 
 #define RR_DEG (3.14159265358979323846 / 180.0)
 
@@ -20,31 +20,12 @@ static int run(const char *args) {
     char cmd[8192];
     snprintf(cmd, sizeof cmd, "'%s' render %s --size 160x90 --fps 10 --no-keyframes 2>>'%s/log'",
              exe, args, dir);
-    int st = system(cmd);
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
-static char *slurp(const char *p) {
-    FILE *f = fopen(p, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *b = malloc((size_t)n + 1);
-    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) {
-        free(b);
-        b = NULL;
-    }
-    if (b)
-        b[n] = '\0';
-    fclose(f);
-    return b;
+    return rr_test_sh(cmd);
 }
 
 /* byte-for-byte equality of two files */
 static int files_equal(const char *a, const char *b) {
-    char *x = slurp(a), *y = slurp(b);
+    char *x = rr_test_slurp(a, NULL), *y = rr_test_slurp(b, NULL);
     int eq = x && y && strlen(x) == strlen(y) && !memcmp(x, y, strlen(x));
     /* PNGs hold NULs: compare by size and bytes */
     if (x && y) {
@@ -120,11 +101,8 @@ int main(int argc, char **argv) {
     if (argc < 2)
         return 2;
     exe = argv[1];
-    const char *b = getenv("RR_BUILD_DIR");
-    snprintf(dir, sizeof dir, "%s/test_import_cli", b ? b : ".");
-    char cmd[4096], path[1400], args[6000];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s' && mkdir -p '%s'", dir, dir);
-    RR_CHECK(system(cmd) == 0);
+    RR_CHECK(rr_test_workdir("test_import_cli", dir, sizeof dir) == 0);
+    char path[1400], args[6000];
 
     /* the CarSim-like export: Time,Roll_deg,Yaw_rate,Ay_g,SWA_deg,Vy (+ one unmapped column) */
     char csv[1200];
@@ -143,7 +121,7 @@ int main(int argc, char **argv) {
              csv, dir, rr_test_src("scenes/fishhook_suv.yaml"));
     RR_CHECK(run(args) == 0);
     snprintf(path, sizeof path, "%s/cs/frames.json", dir);
-    char *js = slurp(path);
+    char *js = rr_test_slurp(path, NULL);
     RR_CHECK(js != NULL);
     if (js) {
         const char *g = strstr(js, "\"channels_given\"");
@@ -166,7 +144,7 @@ int main(int argc, char **argv) {
     free(js);
     /* the HUD's values at frame 2 (t = 0.2 s): the converted inputs */
     snprintf(path, sizeof path, "%s/cs/frames.csv", dir);
-    char *fc = slurp(path);
+    char *fc = rr_test_slurp(path, NULL);
     RR_CHECK(fc != NULL);
     if (fc) {
         RR_CHECK_NEAR(csv_value(fc, 2, "t_s"), 0.2, 1e-9, 0);
@@ -180,7 +158,7 @@ int main(int argc, char **argv) {
     free(fc);
     /* the warning names the ignored column, the vehicle's source is said */
     snprintf(path, sizeof path, "%s/log", dir);
-    char *log = slurp(path);
+    char *log = rr_test_slurp(path, NULL);
     RR_CHECK(log && strstr(log, "ignored: Brake_pct"));
     RR_CHECK(log && strstr(log, "vehicle from scene fishhook_suv"));
     free(log);
@@ -193,7 +171,7 @@ int main(int argc, char **argv) {
     snprintf(args, sizeof args, "'%s' -o '%s/sx'", csv, dir);
     RR_CHECK(run(args) == 0);
     snprintf(path, sizeof path, "%s/sx/frames.json", dir);
-    js = slurp(path);
+    js = rr_test_slurp(path, NULL);
     RR_CHECK(json_list_has(js, "channels_assumed", "speed"));
     RR_CHECK(js && strstr(js, "\"speed_source\": \"assumed\""));
     RR_CHECK(json_list_has(js, "channels_derived", "psi"));
@@ -250,7 +228,7 @@ int main(int argc, char **argv) {
     snprintf(args, sizeof args, "'%s' -o '%s/bad2' --map phi_deg=phi:furlong", csv, dir);
     RR_CHECK(run(args) == 2);
     snprintf(path, sizeof path, "%s/log", dir);
-    log = slurp(path);
+    log = rr_test_slurp(path, NULL);
     RR_CHECK(log && strstr(log, "bad.csv:4: t_s: expected strictly increasing time, got 0.1 "
                                 "after 0.2: data row 3"));
     RR_CHECK(log && strstr(log, "furlong"));

@@ -17,6 +17,7 @@
 
 #include "rollreplay/rr_io.h"
 #include "rr_test.h"
+#include "rr_test_cli.h"
 
 static char tmpdir[512];
 
@@ -42,22 +43,6 @@ static int count_prefix(const char *dir, const char *prefix) {
     return n;
 }
 
-static char *slurp(const char *path, size_t *len) {
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *buf = malloc((size_t)n + 1);
-    size_t got = fread(buf, 1, (size_t)n, f);
-    buf[got] = '\0';
-    fclose(f);
-    if (len)
-        *len = got;
-    return buf;
-}
-
 /* ---------------------------------------------------------------- atomic writes */
 static int write_hello(FILE *f, void *user) {
     fputs((const char *)user, f);
@@ -74,13 +59,13 @@ static void test_atomic_write(void) {
     rr_diag d;
     const char *p = tmp_path("atomic.txt");
     RR_CHECK(rr_write_atomic(p, write_hello, "first\n", &d) == RR_OK);
-    char *s = slurp(p, NULL);
+    char *s = rr_test_slurp(p, NULL);
     RR_CHECK(s && !strcmp(s, "first\n"));
     free(s);
     /* an interrupted write leaves the old file and no temp */
     rr_diag_clear(&d);
     RR_CHECK(rr_write_atomic(p, write_then_fail, NULL, &d) == RR_EIO);
-    s = slurp(p, NULL);
+    s = rr_test_slurp(p, NULL);
     RR_CHECK(s && !strcmp(s, "first\n"));
     free(s);
     RR_CHECK(count_prefix(tmpdir, ".atomic.txt.") == 0);
@@ -184,8 +169,8 @@ static void test_png_round_trip(void) {
     size_t n1 = 0, n9 = 0;
     RR_CHECK(rr_png_write_atomic(tmp_path("l1.png"), &img, 1, 0, &d) == RR_OK);
     RR_CHECK(rr_png_write_atomic(tmp_path("l9.png"), &img, 9, 0, &d) == RR_OK);
-    free(slurp(tmp_path("l1.png"), &n1));
-    free(slurp(tmp_path("l9.png"), &n9));
+    free(rr_test_slurp(tmp_path("l1.png"), &n1));
+    free(rr_test_slurp(tmp_path("l9.png"), &n9));
     RR_CHECK_MSG(n9 < n1, "level 9 %zu bytes, level 1 %zu bytes", n9, n1);
     rr_image_free(&img);
 }
@@ -263,7 +248,7 @@ static void test_png_read_formats(void) {
     RR_CHECK(rr_png_read(tmp_path("fake.png"), &img, &d) == RR_EPARSE);
     RR_CHECK(img.rgba == NULL);
     size_t n = 0;
-    char *whole = slurp(tmp_path("g16.png"), &n);
+    char *whole = rr_test_slurp(tmp_path("g16.png"), &n);
     FILE *f = fopen(tmp_path("trunc.png"), "wb");
     fwrite(whole, 1, n / 2, f);
     fclose(f);
@@ -281,13 +266,13 @@ static void test_png_failed_write(void) {
     const char *p = tmp_path("keep.png");
     RR_CHECK(rr_png_write_atomic(p, &img, 1, 0, &d) == RR_OK);
     size_t n0 = 0, n1 = 0;
-    char *before = slurp(p, &n0);
+    char *before = rr_test_slurp(p, &n0);
     /* invalid level and a bad image fail before touching the file */
     RR_CHECK(rr_png_write_atomic(p, &img, 12, 0, &d) == RR_ERANGE);
     rr_image bad = img;
     bad.stride = 8;
     RR_CHECK(rr_png_write_atomic(p, &bad, 1, 0, &d) == RR_EINVAL);
-    char *after = slurp(p, &n1);
+    char *after = rr_test_slurp(p, &n1);
     RR_CHECK(n0 == n1 && before && after && !memcmp(before, after, n0));
     RR_CHECK(count_prefix(tmpdir, ".keep.png.") == 0);
     free(before);
@@ -320,7 +305,7 @@ static void test_traj_round_trip(void) {
     rr_traj_meta_set(&tr, "u0", u0s);
     const char *p = tmp_path("traj.csv");
     RR_CHECK(rr_traj_write(p, &tr, &d) == RR_OK);
-    char *s = slurp(p, NULL);
+    char *s = rr_test_slurp(p, NULL);
     RR_CHECK(
         s &&
         !strncmp(s, "# rollreplay trajectory\n# format = 1\n# scene = paper/fishhook_9dof\n", 66));
@@ -351,7 +336,7 @@ static void test_traj_round_trip(void) {
     RR_CHECK(fmt && !strcmp(fmt, "1"));
     /* writing what was read gives the same bytes */
     RR_CHECK(rr_traj_write(tmp_path("traj2.csv"), &back, &d) == RR_OK);
-    char *a = slurp(p, NULL), *b = slurp(tmp_path("traj2.csv"), NULL);
+    char *a = rr_test_slurp(p, NULL), *b = rr_test_slurp(tmp_path("traj2.csv"), NULL);
     RR_CHECK(a && b && !strcmp(a, b));
     free(a);
     free(b);

@@ -10,6 +10,7 @@
 #include "rollreplay/rr_plot.h"
 #include "rollreplay/rr_scene.h"
 #include "rr_test.h"
+#include "rr_test_cli.h"
 
 static const char *build_path(const char *rel) {
     static char buf[4][1024];
@@ -18,26 +19,6 @@ static const char *build_path(const char *rel) {
     k = (k + 1) % 4;
     snprintf(buf[k], sizeof buf[k], "%s/test_plot_out/%s", root ? root : ".", rel);
     return buf[k];
-}
-
-static char *slurp(const char *path, size_t *len) {
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *b = malloc((size_t)n + 1);
-    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) {
-        free(b);
-        b = NULL;
-    }
-    if (b)
-        b[n] = '\0';
-    fclose(f);
-    if (len)
-        *len = (size_t)n;
-    return b;
 }
 
 /* ---------------------------------------------------------------- pixel mapping */
@@ -188,7 +169,7 @@ static void test_svg_pdf(void) {
     RR_CHECK(rr_plot_write(&f, RR_PLOT_PDF, pdf, &d) == RR_OK);
 
     size_t len = 0;
-    char *s = slurp(svg, &len);
+    char *s = rr_test_slurp(svg, &len);
     RR_CHECK(s != NULL);
     if (!s)
         return;
@@ -201,7 +182,7 @@ static void test_svg_pdf(void) {
              "command -v xmllint >/dev/null 2>&1 && { xmllint --noout '%s' || "
              "exit 1; } || true",
              svg);
-    RR_CHECK(system(cmd) == 0);
+    RR_CHECK(rr_test_sh(cmd) == 0);
     /* one data path per series: the stroke colours of palette 0..2 (black, vermillion, blue) */
     const char *cols[3] = {"stroke:rgb(0%,0%,0%)", "stroke:rgb(83.5%,36.9%,0%)",
                            "stroke:rgb(0%,44.7%,69.8%)"};
@@ -230,7 +211,7 @@ static void test_svg_pdf(void) {
     RR_CHECK(strstr(s, "stroke-dasharray") != NULL); /* series 2 and 3 are dashed / dotted */
     free(s);
 
-    char *pb = slurp(pdf, &len);
+    char *pb = rr_test_slurp(pdf, &len);
     RR_CHECK(pb && len > 100 && !strncmp(pb, "%PDF-", 5));
     free(pb);
     snprintf(cmd, sizeof cmd, "pdfinfo '%s' 2>/dev/null", pdf);
@@ -249,7 +230,7 @@ static void test_svg_pdf(void) {
             RR_CHECK(pages == 1);
     }
     int prc = pi ? pclose(pi) : -1;
-    if (system("command -v pdfinfo >/dev/null 2>&1") == 0) {
+    if (rr_test_sh("command -v pdfinfo >/dev/null 2>&1") == 0) {
         RR_CHECK(prc == 0);
         RR_CHECK(seen);
     } else {
@@ -461,7 +442,7 @@ static void test_set(void) {
     RR_CHECK(stat(build_path("set_out/rcf_cycles.png"), &sb) == 0 && sb.st_size > 1000);
     RR_CHECK(stat(build_path("set_out/xy.svg"), &sb) == 0);
     RR_CHECK(stat(build_path("set_out/ay.pdf"), &sb) != 0); /* not asked for */
-    char *rep = slurp(build_path("set_out/REPORT.md"), NULL);
+    char *rep = rr_test_slurp(build_path("set_out/REPORT.md"), NULL);
     RR_CHECK(rep != NULL);
     if (rep) {
         RR_CHECK(strstr(rep, "+10.00 % peak (pointwise 10.00 %)") != NULL);
@@ -629,7 +610,8 @@ static void test_publication_output(void) {
     size_t la = 0, lb = 0;
     RR_CHECK(rr_plot_write(f, RR_PLOT_PDF, build_path("det_a.pdf"), &d) == RR_OK);
     RR_CHECK(rr_plot_write(f, RR_PLOT_PDF, build_path("det_b.pdf"), &d) == RR_OK);
-    char *a = slurp(build_path("det_a.pdf"), &la), *b = slurp(build_path("det_b.pdf"), &lb);
+    char *a = rr_test_slurp(build_path("det_a.pdf"), &la),
+         *b = rr_test_slurp(build_path("det_b.pdf"), &lb);
     RR_CHECK(a && b && la == lb && la > 500 && !memcmp(a, b, la));
     int has_date = 0;
     for (size_t k = 0; a && k + 12 <= la; k++)
@@ -640,7 +622,8 @@ static void test_publication_output(void) {
     RR_CHECK(rr_plot_write(f, RR_PLOT_SVG, build_path("glyphs.svg"), &d) == RR_OK);
     f->svg_text = 1;
     RR_CHECK(rr_plot_write(f, RR_PLOT_SVG, build_path("text.svg"), &d) == RR_OK);
-    char *g = slurp(build_path("glyphs.svg"), NULL), *x = slurp(build_path("text.svg"), NULL);
+    char *g = rr_test_slurp(build_path("glyphs.svg"), NULL),
+         *x = rr_test_slurp(build_path("text.svg"), NULL);
     RR_CHECK(g && !strstr(g, "<text"));
     RR_CHECK(x && strstr(x, "<text") && strstr(x, ">hs0.45</text>") &&
              strstr(x, "Fig &lt;1&gt; &amp; &quot;two&quot;</text>") &&

@@ -5,11 +5,11 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 
 #include "rollreplay/rr_io.h"
 #include "rollreplay/rr_plot.h"
 #include "rr_test.h"
+#include "rr_test_cli.h"
 
 static char outdir[1024];
 
@@ -18,17 +18,8 @@ static int run(const char *args, char *err, size_t n) {
     const char *bd = getenv("RR_BUILD_DIR");
     char cmd[4096], errf[1100];
     snprintf(errf, sizeof errf, "%s/stderr.txt", outdir);
-    snprintf(cmd, sizeof cmd, "'%s/rollreplay' figures %s >/dev/null 2>'%s'", bd ? bd : ".", args,
-             errf);
-    int st = system(cmd);
-    err[0] = '\0';
-    FILE *f = fopen(errf, "r");
-    if (f) {
-        size_t k = fread(err, 1, n - 1, f);
-        err[k] = '\0';
-        fclose(f);
-    }
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    snprintf(cmd, sizeof cmd, "'%s/rollreplay' figures %s >/dev/null", bd ? bd : ".", args);
+    return rr_test_run_err(cmd, errf, err, n);
 }
 
 static void test_bad(void) {

@@ -12,36 +12,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/wait.h>
 
 #include "rollreplay/rr_io.h"
 #include "rr_test.h"
+#include "rr_test_cli.h"
 
 static const char *exe;
 static char dir[1024];
-
-static int sh(const char *cmd) {
-    int st = system(cmd);
-    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-}
-
-static char *slurp(const char *p) {
-    FILE *f = fopen(p, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *b = malloc((size_t)n + 1);
-    if (b && fread(b, 1, (size_t)n, f) != (size_t)n) {
-        free(b);
-        b = NULL;
-    }
-    if (b)
-        b[n] = '\0';
-    fclose(f);
-    return b;
-}
 
 /* a closed box in glTF axes (Y up, +Z forward, +X left), outward faces, per-face colours */
 static void write_box(const char *obj, const char *mtl) {
@@ -138,9 +115,9 @@ static void test_default_scene_words(void) {
              "'%s' run '%s' -o '%s/fishhook' --size 320x180 --fps 10 --time 0:6 --force "
              "--no-keyframes > '%s/fishhook.out' 2>&1",
              exe, rr_test_src("scenes/fishhook.yaml"), dir, dir);
-    RR_CHECK(sh(cmd) == 0);
+    RR_CHECK(rr_test_sh(cmd) == 0);
     snprintf(p, sizeof p, "%s/fishhook.out", dir);
-    char *out = slurp(p);
+    char *out = rr_test_slurp(p, NULL);
     RR_CHECK(out != NULL);
     if (out) {
         RR_CHECK_MSG(strstr(out, "rcf_below_zero  first at t = 2.167 s") != NULL, "%s", out);
@@ -151,7 +128,7 @@ static void test_default_scene_words(void) {
     }
     free(out);
     snprintf(p, sizeof p, "%s/fishhook/frames.csv", dir);
-    char *csv = slurp(p);
+    char *csv = rr_test_slurp(p, NULL);
     RR_CHECK(csv != NULL);
     if (csv) {
         int ks = column(csv, "state"), kw = column(csv, "worst_state");
@@ -165,7 +142,7 @@ static void test_default_scene_words(void) {
     }
     free(csv);
     snprintf(p, sizeof p, "%s/fishhook/summary.json", dir);
-    char *js = slurp(p);
+    char *js = rr_test_slurp(p, NULL);
     RR_CHECK(js && strstr(js, "\"worst_state\": \"rcf_below_zero\"") != NULL);
     RR_CHECK(js && strstr(js, "\"t_rolled_over_s\": null") != NULL);
     free(js);
@@ -180,9 +157,9 @@ static void test_tip_on_its_side(void) {
              "'%s' simulate '%s' -o '%s/suv' --set model.after_rollover=tip --force > "
              "'%s/suv.out' 2>&1",
              exe, rr_test_src("scenes/rollover_suv.yaml"), dir, dir);
-    RR_CHECK(sh(cmd) == 0);
+    RR_CHECK(rr_test_sh(cmd) == 0);
     snprintf(p, sizeof p, "%s/suv.out", dir);
-    char *out = slurp(p);
+    char *out = rr_test_slurp(p, NULL);
     RR_CHECK(out && strstr(out, "ROLLED OVER at t = 3.122 s") != NULL);
     RR_CHECK(out && strstr(out, "roll-plane continuation to t = 6.000 s, on its side") != NULL);
     free(out);
@@ -192,7 +169,7 @@ static void test_tip_on_its_side(void) {
              "none --body-mesh '%s' --size 640x360 --fps 0.25 --time 2:6 --force --quiet "
              "--no-keyframes 2>&1",
              exe, dir, rr_test_src("scenes/rollover_suv.yaml"), dir, obj);
-    RR_CHECK(sh(cmd) == 0);
+    RR_CHECK(rr_test_sh(cmd) == 0);
     long roof0, side0, roof1, side1;
     snprintf(p, sizeof p, "%s/top/frames/frame_000000.png", dir);
     count_faces(p, &roof0, &side0);
@@ -205,7 +182,7 @@ static void test_tip_on_its_side(void) {
     RR_CHECK_MSG(side1 > 2000 && (double)side1 / (double)(side1 + roof1) > 0.85,
                  "at rest: side %ld px, roof %ld px", side1, roof1);
     snprintf(p, sizeof p, "%s/top/frames.csv", dir);
-    char *csv = slurp(p);
+    char *csv = rr_test_slurp(p, NULL);
     RR_CHECK(csv != NULL);
     if (csv) {
         char s[64], w[64], ph[64];
@@ -226,37 +203,37 @@ static void test_continuation_excluded(void) {
     char cmd[8192], p[1200];
     snprintf(cmd, sizeof cmd, "'%s' simulate '%s' -o '%s/stop' --force > /dev/null 2>&1", exe,
              rr_test_src("scenes/rollover_suv.yaml"), dir);
-    RR_CHECK(sh(cmd) == 0);
+    RR_CHECK(rr_test_sh(cmd) == 0);
     snprintf(cmd, sizeof cmd, "'%s' compare '%s/stop' '%s/suv' -o '%s/cmp' > '%s/cmp.out' 2>&1",
              exe, dir, dir, dir, dir);
-    RR_CHECK_MSG(sh(cmd) == 0, "a tip run compared with its stop run differs");
+    RR_CHECK_MSG(rr_test_sh(cmd) == 0, "a tip run compared with its stop run differs");
     snprintf(p, sizeof p, "%s/cmp.out", dir);
-    char *out = slurp(p);
+    char *out = rr_test_slurp(p, NULL);
     RR_CHECK(out && strstr(out, "not compared: the roll-plane continuation (not the 9-DOF model), "
                                 "B from 3.125 s") != NULL);
     RR_CHECK(out && strstr(out, "frames: none on either side (trajectories only)") != NULL);
     free(out);
     snprintf(p, sizeof p, "%s/cmp/report.json", dir);
-    char *js = slurp(p);
+    char *js = rr_test_slurp(p, NULL);
     RR_CHECK(js && strstr(js, "\"t_continuation_b\": 3.125") != NULL);
     free(js);
     /* the same two trajectories as files */
     snprintf(cmd, sizeof cmd,
              "'%s' compare '%s/suv/trajectory.csv' '%s/stop/trajectory.csv' > /dev/null 2>&1", exe,
              dir, dir);
-    RR_CHECK(sh(cmd) == 0);
+    RR_CHECK(rr_test_sh(cmd) == 0);
     /* figures: shading note in the SVG text, maximum error over the model only */
     snprintf(cmd, sizeof cmd,
              "'%s' figures '%s/suv' '%s/stop' -o '%s/fig' -f svg --svg-text -c phi --compare "
              "--report REPORT.md --labels tip,stop > /dev/null 2>&1",
              exe, dir, dir, dir);
-    RR_CHECK(sh(cmd) == 0);
+    RR_CHECK(rr_test_sh(cmd) == 0);
     snprintf(p, sizeof p, "%s/fig/phi.svg", dir);
-    char *svg = slurp(p);
+    char *svg = rr_test_slurp(p, NULL);
     RR_CHECK(svg && strstr(svg, "after the tip-over (tip 3.12 s): roll-plane") != NULL);
     free(svg);
     snprintf(p, sizeof p, "%s/fig/REPORT.md", dir);
-    char *rep = slurp(p);
+    char *rep = rr_test_slurp(p, NULL);
     RR_CHECK(rep && strstr(rep, "over 0\xe2\x80\x93"
                                 "3.12 s: +0.00 %") != NULL);
     RR_CHECK(rep &&
@@ -270,11 +247,7 @@ int main(int argc, char **argv) {
         return 2;
     }
     exe = argv[1];
-    const char *b = getenv("RR_BUILD_DIR");
-    snprintf(dir, sizeof dir, "%s/test_rollover_cli", b ? b : ".");
-    char cmd[2200];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s' && mkdir -p '%s'", dir, dir);
-    RR_CHECK(system(cmd) == 0);
+    RR_CHECK(rr_test_workdir("test_rollover_cli", dir, sizeof dir) == 0);
     RR_RUN(test_default_scene_words);
     RR_RUN(test_tip_on_its_side);
     RR_RUN(test_continuation_excluded);
