@@ -336,6 +336,32 @@ int rr_replay_grid(const char *const *runs, const char *const *labels, int n, in
                    const char *outdir, const rr_replay_opts *o, rr_replay_grid_result *res,
                    rr_diag *d);
 
+/* ---------------------------------------------------------------- cases of a sweep */
+#define RR_REPLAY_SWEEP_MAX 16
+
+typedef struct rr_replay_sweep_case {
+    int index;              /* the case's index in the sweep */
+    const char *hash;       /* its input hash */
+    const char *label;      /* above its tile */
+    const char *trajectory; /* the trajectory file to draw */
+    int resimulated;        /* 1: simulated again for this video, 0: kept by the sweep */
+} rr_replay_sweep_case;
+
+typedef struct rr_replay_sweep {
+    const char *name, *dir, *spec_sha256; /* the sweep: name, directory, sweep file's SHA-256 */
+    const char *selection;                /* how the cases were chosen ("boundary:4") */
+    int n;                                /* 1 .. RR_REPLAY_SWEEP_MAX */
+    const rr_replay_sweep_case *cases;
+} rr_replay_sweep;
+
+/* Chosen cases of a sweep as one grid (rr_replay_grid: one time base, shared scales unless
+ * o->independent_scales, the labels above the tiles) into outdir, then outdir/frames.json:
+ * grid.json's content plus "sweep" (name, dir, spec_sha256, cases) and a "case" (index,
+ * input_hash, trajectory kept or simulated again) in each entry of "runs". res->json_path names
+ * frames.json. Returns RR_OK or an error with d and res->what. Nullable: d. */
+int rr_replay_sweep_grid(const rr_replay_sweep *sw, int cols, const char *outdir,
+                         const rr_replay_opts *o, rr_replay_grid_result *res, rr_diag *d);
+
 /* ---------------------------------------------------------------- frames directories */
 typedef struct rr_replay_check_result {
     long count;           /* frames of the render */

@@ -131,6 +131,37 @@ int rr_sweep_write_slurm(const rr_sweep *sw, const rr_sweep_slurm_opts *o, rr_di
 int rr_sweep_submit_slurm(const char *dir, char *array_id, size_t na, char *merge_id, size_t nm,
                           rr_diag *d);
 
+/* ---------------------------------------------------------------- cases for a video */
+#define RR_SWEEP_PICK_MAX 16
+
+typedef struct rr_sweep_pick_case {
+    int index;
+    char hash[65];
+    char label[200];       /* "#12 amplitude_deg=200 speed_kmh=70" */
+    double min_rcf;        /* NAN when the case has none */
+    char trajectory[1200]; /* after rr_sweep_pick_trajectories: the file to draw */
+    int resimulated;       /* 1: simulated again (the sweep kept no trajectory) */
+} rr_sweep_pick_case;
+
+typedef struct rr_sweep_pick {
+    char name[128], spec_sha256[65], dir[1024], selection[128];
+    int n;
+    rr_sweep_pick_case c[RR_SWEEP_PICK_MAX];
+} rr_sweep_pick;
+
+/* Chooses cases of the sweep in dir (sweep.json, results.csv): "worst:N" (the N lowest min RCF),
+ * "boundary:N" (the N with min RCF closest to 0: the RCF = 0 boundary), or "I,J,..." (case
+ * indices, in that order); N and the list at most RR_SWEEP_PICK_MAX; ties go to the lower index.
+ * Each case gets a label from its varied values. Returns RR_OK, RR_EINVAL (bad selection, d
+ * names "--cases"), RR_ENOTFOUND (no such case or sweep), RR_EPARSE. Nullable: d. */
+int rr_sweep_pick_cases(const char *dir, const char *selection, rr_sweep_pick *p, rr_diag *d);
+/* A trajectory for every chosen case: the sweep's own (cases/<hash>/trajectory.csv, --keep), or
+ * the case simulated again from its overrides in sweep.json (with search: at the searched key's
+ * value its summary reports) into work_dir/cases/<hash>/trajectory.csv, after its input hash is
+ * computed again and found equal to the recorded one (else RR_EINVAL naming the case: the base
+ * scene or a file it reads changed since the sweep ran). Returns RR_OK or the first error. */
+int rr_sweep_pick_trajectories(rr_sweep_pick *p, const char *work_dir, rr_diag *d);
+
 #ifdef __cplusplus
 }
 #endif

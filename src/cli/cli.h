@@ -25,6 +25,15 @@ int cmd_compare(int argc, char **argv);
 #ifdef RR_HAVE_VIDEO
 int cmd_grid(int argc, char **argv);
 #endif
+#if defined(RR_HAVE_VIDEO) && defined(RR_HAVE_REPLAY)
+/* The replay options of a grid, shared by "grid" and "sweep render" (cmd_grid.c): the defaults
+ * (640x360 tiles, no inset, no key frames), and one option at argv[*i]: 1 = taken (with its
+ * value), 0 = not a grid option, 2 = a bad value (printed). */
+struct rr_replay_opts;
+void rr_cli_grid_defaults(struct rr_replay_opts *ro);
+int rr_cli_grid_option(const char *cmd, int argc, char **argv, int *i, struct rr_replay_opts *ro);
+int cmd_sweep_render(int argc, char **argv);
+#endif
 
 /* The simulate step shared by "simulate" and "run" (cmd_simulate.c): runs the scene, writes
  * DIR/trajectory.csv and DIR/summary.json atomically (refusing to overwrite unless force) and

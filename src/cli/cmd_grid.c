@@ -55,14 +55,96 @@ static void usage(FILE *f) {
     rr_cli_budget_usage(f, RR_CLI_BUDGET_FRAMES | RR_CLI_BUDGET_PIXELS | RR_CLI_BUDGET_MEMORY);
 }
 
-static int parse_args(int argc, char **argv, grid_args *a) {
-    memset(a, 0, sizeof *a);
-    rr_replay_opts *ro = &a->o;
+/* the replay options of a grid (also "sweep render"): 1 = argv[*i] was one (its value taken),
+ * 0 = not one of them, 2 = a bad value (printed) */
+int rr_cli_grid_option(const char *cmd, int argc, char **argv, int *i, rr_replay_opts *ro) {
+    const char *o = argv[*i], *v = *i + 1 < argc ? argv[*i + 1] : NULL;
+#define NEED()                                                                                     \
+    do {                                                                                           \
+        if (!v)                                                                                    \
+            return rr_cli_bad_value(cmd, o, NULL, "a value");                                      \
+        (*i)++;                                                                                    \
+    } while (0)
+    if (!strcmp(o, "--size")) {
+        NEED();
+        if (rr_parse_size(v, 16, 4096, &ro->width, &ro->height) != RR_OK)
+            return rr_cli_bad_value(cmd, o, v, "WxH with 16 <= W, H <= 4096");
+    } else if (!strcmp(o, "--fps")) {
+        NEED();
+        if (!rr_cli_parse_num(v, &ro->fps) || !(ro->fps > 0) || ro->fps > 1000)
+            return rr_cli_bad_value(cmd, o, v, "a frame rate in (0, 1000]");
+    } else if (!strcmp(o, "--slowmo")) {
+        NEED();
+        if (!rr_cli_parse_num(v, &ro->slowmo) || !(ro->slowmo > 0) || ro->slowmo > 1000)
+            return rr_cli_bad_value(cmd, o, v, "a factor in (0, 1000]");
+    } else if (!strcmp(o, "--time")) {
+        NEED();
+        if (!rr_cli_parse_time_range(v, &ro->t_start, &ro->t_end))
+            return rr_cli_bad_value(cmd, o, v, "a:b in seconds with a <= b");
+        ro->time_set = 1;
+    } else if (!strcmp(o, "--camera")) {
+        NEED();
+        if (rr_camera_parse(v, &ro->camera))
+            return rr_cli_bad_value(cmd, o, v, "chase, side, top, trackside or orbit");
+    } else if (!strcmp(o, "--msaa")) {
+        NEED();
+        if (!rr_cli_parse_int(v, 0, 4, &ro->msaa) || ro->msaa == 1 || ro->msaa == 3)
+            return rr_cli_bad_value(cmd, o, v, "0, 2 or 4");
+    } else if (!strcmp(o, "--no-shadows")) {
+        ro->shadows = 0;
+    } else if (!strcmp(o, "--backend")) {
+        NEED();
+        rr_render_backend b;
+        if (rr_render_backend_parse(v, &b))
+            return rr_cli_bad_value(cmd, o, v, "osmesa or egl");
+        ro->backend = (int)b;
+    } else if (!strcmp(o, "--no-hud")) {
+        ro->hud = 0;
+    } else if (!strcmp(o, "--video")) {
+        NEED();
+        rr_video_format f;
+        if (rr_video_format_from_path(v, &f))
+            return rr_cli_bad_value(cmd, o, v, "a file name ending in .mp4, .webm or .gif");
+        ro->video = v;
+    } else if (!strcmp(o, "--no-frames")) {
+        ro->png = 0;
+    } else if (!strcmp(o, "--crf")) {
+        NEED();
+        if (!rr_cli_parse_int(v, 0, 63, &ro->video_opts.crf))
+            return rr_cli_bad_value(cmd, o, v, "an integer 0..63");
+    } else if (!strcmp(o, "--codec")) {
+        NEED();
+        ro->video_opts.codec = v;
+    } else if (!strcmp(o, "--preset")) {
+        NEED();
+        ro->video_opts.preset = v;
+    } else if (!strcmp(o, "--png-level")) {
+        NEED();
+        if (!rr_cli_parse_int(v, 0, 9, &ro->png_level))
+            return rr_cli_bad_value(cmd, o, v, "an integer 0..9");
+    } else if (!strcmp(o, "--force")) {
+        ro->force = 1;
+    } else if (!strcmp(o, "--independent-scales")) {
+        ro->independent_scales = 1;
+    } else {
+        return 0;
+    }
+#undef NEED
+    return 1;
+}
+
+void rr_cli_grid_defaults(rr_replay_opts *ro) {
     rr_replay_opts_default(ro);
     ro->width = 640; /* a tile: a third of the replay default's width */
     ro->height = 360;
     ro->inset = 0;
     ro->keyframes = 0;
+}
+
+static int parse_args(int argc, char **argv, grid_args *a) {
+    memset(a, 0, sizeof *a);
+    rr_replay_opts *ro = &a->o;
+    rr_cli_grid_defaults(ro);
     for (int i = 1; i < argc; i++) {
         const char *o = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         int bo = rr_cli_budget_option(
@@ -79,6 +161,7 @@ static int parse_args(int argc, char **argv, grid_args *a) {
             return rr_cli_bad_value("grid", o, NULL, "a value");                                   \
         i++;                                                                                       \
     } while (0)
+        int g;
         if (!strcmp(o, "-h") || !strcmp(o, "--help")) {
             usage(stdout);
             return 0;
@@ -89,10 +172,6 @@ static int parse_args(int argc, char **argv, grid_args *a) {
         } else if (!strcmp(o, "-o")) {
             NEED();
             a->outdir = v;
-        } else if (!strcmp(o, "--size")) {
-            NEED();
-            if (rr_parse_size(v, 16, 4096, &ro->width, &ro->height) != RR_OK)
-                return rr_cli_bad_value("grid", o, v, "WxH with 16 <= W, H <= 4096");
         } else if (!strcmp(o, "--labels")) {
             NEED();
             snprintf(a->labels_buf, sizeof a->labels_buf, "%s", v);
@@ -108,63 +187,9 @@ static int parse_args(int argc, char **argv, grid_args *a) {
                 *c = '\0';
                 s = c + 1;
             }
-        } else if (!strcmp(o, "--fps")) {
-            NEED();
-            if (!rr_cli_parse_num(v, &ro->fps) || !(ro->fps > 0) || ro->fps > 1000)
-                return rr_cli_bad_value("grid", o, v, "a frame rate in (0, 1000]");
-        } else if (!strcmp(o, "--slowmo")) {
-            NEED();
-            if (!rr_cli_parse_num(v, &ro->slowmo) || !(ro->slowmo > 0) || ro->slowmo > 1000)
-                return rr_cli_bad_value("grid", o, v, "a factor in (0, 1000]");
-        } else if (!strcmp(o, "--time")) {
-            NEED();
-            if (!rr_cli_parse_time_range(v, &ro->t_start, &ro->t_end))
-                return rr_cli_bad_value("grid", o, v, "a:b in seconds with a <= b");
-            ro->time_set = 1;
-        } else if (!strcmp(o, "--camera")) {
-            NEED();
-            if (rr_camera_parse(v, &ro->camera))
-                return rr_cli_bad_value("grid", o, v, "chase, side, top, trackside or orbit");
-        } else if (!strcmp(o, "--msaa")) {
-            NEED();
-            if (!rr_cli_parse_int(v, 0, 4, &ro->msaa) || ro->msaa == 1 || ro->msaa == 3)
-                return rr_cli_bad_value("grid", o, v, "0, 2 or 4");
-        } else if (!strcmp(o, "--no-shadows")) {
-            ro->shadows = 0;
-        } else if (!strcmp(o, "--backend")) {
-            NEED();
-            rr_render_backend b;
-            if (rr_render_backend_parse(v, &b))
-                return rr_cli_bad_value("grid", o, v, "osmesa or egl");
-            ro->backend = (int)b;
-        } else if (!strcmp(o, "--no-hud")) {
-            ro->hud = 0;
-        } else if (!strcmp(o, "--video")) {
-            NEED();
-            rr_video_format f;
-            if (rr_video_format_from_path(v, &f))
-                return rr_cli_bad_value("grid", o, v, "a file name ending in .mp4, .webm or .gif");
-            ro->video = v;
-        } else if (!strcmp(o, "--no-frames")) {
-            ro->png = 0;
-        } else if (!strcmp(o, "--crf")) {
-            NEED();
-            if (!rr_cli_parse_int(v, 0, 63, &ro->video_opts.crf))
-                return rr_cli_bad_value("grid", o, v, "an integer 0..63");
-        } else if (!strcmp(o, "--codec")) {
-            NEED();
-            ro->video_opts.codec = v;
-        } else if (!strcmp(o, "--preset")) {
-            NEED();
-            ro->video_opts.preset = v;
-        } else if (!strcmp(o, "--png-level")) {
-            NEED();
-            if (!rr_cli_parse_int(v, 0, 9, &ro->png_level))
-                return rr_cli_bad_value("grid", o, v, "an integer 0..9");
-        } else if (!strcmp(o, "--force")) {
-            ro->force = 1;
-        } else if (!strcmp(o, "--independent-scales")) {
-            ro->independent_scales = 1;
+        } else if ((g = rr_cli_grid_option("grid", argc, argv, &i, ro)) != 0) {
+            if (g != 1)
+                return g;
         } else if (!strcmp(o, "--quiet")) {
             a->quiet = 1;
         } else if (o[0] == '-' && o[1]) {

@@ -1,7 +1,8 @@
 /* cmd_sweep.c - "rollreplay sweep": argument parsing for design studies (rr_sweep does the work).
  *   rollreplay sweep SWEEP.yaml [-o DIR] [--jobs N] [--shard I/N] [--resume] [--force]
  *                    [--keep none|trajectories|failed] [--slurm [--submit] ...] [--quiet]
- *   rollreplay sweep merge DIR [SHARD_DIR...]                                  */
+ *   rollreplay sweep merge DIR [SHARD_DIR...]
+ *   rollreplay sweep render DIR --cases ... (cmd_sweep_render.c)               */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,6 +20,7 @@ static void usage(FILE *f) {
         "                        [--slurm [--submit] [--tasks N] [--cpus-per-task C]\n"
         "                                 [--partition P] [--time HH:MM:SS]]\n"
         "       rollreplay sweep merge DIR [SHARD_DIR...]\n"
+        "       rollreplay sweep render DIR --cases worst:N|boundary:N|I,J,... [options]\n"
         "\n"
         "Runs every case of a sweep file (the base scene plus --set overrides) and writes\n"
         "DIR/sweep.json, DIR/cases/<input hash>/summary.json and DIR/results.csv\n"
@@ -35,7 +37,8 @@ static void usage(FILE *f) {
         "  --submit          with --slurm: submit both with sbatch (merge after the array)\n"
         "  --quiet           no progress or summary lines\n"
         "merge: checks that every case of DIR/sweep.json is present once (in DIR or the shard\n"
-        "directories, copied into DIR) and writes DIR/results.csv.\n");
+        "directories, copied into DIR) and writes DIR/results.csv.\n"
+        "render: chosen cases as one grid video (rollreplay sweep render --help).\n");
 }
 
 static int bad(const char *opt, const char *val, const char *expected) {
@@ -73,6 +76,14 @@ static int cmd_merge(int argc, char **argv) {
 int cmd_sweep(int argc, char **argv) {
     if (argc >= 2 && !strcmp(argv[1], "merge"))
         return cmd_merge(argc - 1, argv + 1);
+    if (argc >= 2 && !strcmp(argv[1], "render")) {
+#if defined(RR_HAVE_VIDEO) && defined(RR_HAVE_REPLAY)
+        return cmd_sweep_render(argc - 1, argv + 1);
+#else
+        fprintf(stderr, "rollreplay: sweep render: this build has no renderer\n");
+        return 2;
+#endif
+    }
     const char *path = NULL, *outdir = NULL, *partition = NULL, *time_limit = NULL;
     int jobs = 0, shard_i = 0, shard_n = 0, resume = 0, force = 0, quiet = 0;
     int slurm = 0, submit = 0, tasks = 0, cpus = 1;

@@ -15,6 +15,7 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include "render_assimp.h" /* after the assimp headers: calls go through the table */
 #include "render_mesh.h"
 
 void render_mesh_raw_free(mesh_raw *raw) {
@@ -92,6 +93,9 @@ int render_mesh_import_here(const char *path, const char *what, mesh_raw *raw, r
         rr_diag_set(d, path, 0, what, "a readable mesh file", "no such file", NULL);
         return RR_ENOTFOUND;
     }
+    int st = render_assimp_load(d); /* opens libassimp (once; the parent does before a fork) */
+    if (st != RR_OK)
+        return st;
     /* normals are not generated here: a mesh without them gets flat ones after placement. The
      * structure is validated before any other step (assimp runs it first): it turns importer
      * output that would crash PreTransformVertices (dangling node or mesh indices) into an

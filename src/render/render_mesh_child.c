@@ -36,6 +36,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "render_assimp.h"
 #include "render_mesh.h"
 
 #define REPLY_MAGIC 0x31525252u /* "RRR1" */
@@ -227,6 +228,11 @@ int render_mesh_import(const char *path, const char *what, const rr_mesh_opts *m
         rr_diag_set(d, path, 0, what, "a readable mesh file", "no such file", NULL);
         return RR_ENOTFOUND;
     }
+    /* libassimp is opened here, in the parent, once (render_assimp.c): every child inherits it
+     * and its address-space limit counts it as the parent's */
+    int lst = render_assimp_load(d);
+    if (lst != RR_OK)
+        return lst;
     int mib = mo && mo->import_mem_mib > 0 ? mo->import_mem_mib : RR_MESH_IMPORT_MIB;
     int cpu_s = mo && mo->import_cpu_s > 0 ? mo->import_cpu_s : RR_MESH_IMPORT_CPU_S;
     double wall_s = 3.0 * cpu_s + 10.0;

@@ -15,6 +15,11 @@ int rr_sweep_criterion_holds(int id, const rr_metrics *mt);
 /* sweep file line of a case's value of key (0 if the case leaves it at the base) */
 int rr_sweep_value_line(const rr_sweep *sw, const rr_sweep_case *cs, const char *key);
 
+/* The text a search adds to every case's input hash (one home: the runner and the re-simulation
+ * of sweep render both hash with it). */
+void rr_sweep_search_extra(const char *key, double from, double to, double tol,
+                           const char *criterion, char *buf, size_t n);
+
 /* path helpers: DIR/cases/<hash>/<name>, DIR/<name> (RR_EINVAL with d when too long) */
 int rr_sweep_case_path(char *buf, size_t n, const char *dir, const char *hash, const char *name,
                        rr_diag *d);

@@ -145,11 +145,17 @@ static void case_error(const rr_sweep *sw, const rr_sweep_case *cs, const rr_dia
         rr_diag_set(out, ld->file, ld->line, ld->key, ld->expected, ld->found, "%s", msg);
 }
 
+void rr_sweep_search_extra(const char *key, double from, double to, double tol,
+                           const char *criterion, char *buf, size_t n) {
+    snprintf(buf, n, "search key=%s from=%a to=%a tol=%a criterion=%s\n", key ? key : "", from, to,
+             tol, criterion ? criterion : "");
+}
+
 static void search_extra(const rr_sweep_spec *sp, char *buf, size_t n) {
     buf[0] = '\0';
     if (sp->has_search)
-        snprintf(buf, n, "search key=%s from=%a to=%a tol=%a criterion=%s\n", sp->search.key,
-                 sp->search.from, sp->search.to, sp->search.tol, sp->search.criterion);
+        rr_sweep_search_extra(sp->search.key, sp->search.from, sp->search.to, sp->search.tol,
+                              sp->search.criterion, buf, n);
 }
 
 static int hash_one(pool *p, int worker, int item) {
