@@ -119,6 +119,78 @@ else
     echo "ok   ...yaml stays inside out/ (out/__)"
 fi
 
+# every output is refused if it exists, unless --force or --resume: frames.json, frames.csv,
+# keyframes.png (a directory whose frames were removed), the --video file, frames.csv of a
+# video-only render
+R3="render $tmp/three.csv --size 64x48 --msaa 0 --no-shadows --quiet"
+check "first render" 0 "$RR" $R3 -o "$tmp/o1"
+rm -rf "$tmp/o1/frames" "$tmp/o1/journal"
+check "frames.json refused without --force" 2 "$RR" $R3 -o "$tmp/o1"
+expect_err "o1/frames.json: already exists; use --force to overwrite it"
+rm "$tmp/o1/frames.json"
+check "frames.csv refused without --force" 2 "$RR" $R3 -o "$tmp/o1"
+expect_err "o1/frames.csv: already exists"
+rm "$tmp/o1/frames.csv"
+check "keyframes.png refused without --force" 2 "$RR" $R3 -o "$tmp/o1"
+expect_err "o1/keyframes.png: already exists"
+: > "$tmp/taken.mp4"
+check "--video FILE refused without --force" 2 "$RR" $R3 -o "$tmp/o2" --video "$tmp/taken.mp4"
+expect_err "taken.mp4: already exists; use --force"
+[ -s "$tmp/taken.mp4" ] && { echo "FAIL: the refused render wrote $tmp/taken.mp4"; fail=1; }
+[ -e "$tmp/o2/frames" ] && { echo "FAIL: the refused render drew into $tmp/o2"; fail=1; }
+mkdir -p "$tmp/o3" && echo keep > "$tmp/o3/frames.csv"
+check "video-only render: frames.csv refused" 2 "$RR" $R3 -o "$tmp/o3" --no-frames --video "$tmp/o3/v.gif"
+expect_err "o3/frames.csv: already exists"
+grep -qx keep "$tmp/o3/frames.csv" || { echo "FAIL: frames.csv was overwritten"; fail=1; }
+check "--force overwrites them" 0 "$RR" $R3 -o "$tmp/o1" --force
+[ -s "$tmp/o1/frames.json" ] && [ -s "$tmp/o1/keyframes.png" ] || { echo "FAIL: --force wrote nothing"; fail=1; }
+# grid: grid.json and frames.csv too
+check "grid" 0 "$RR" grid "$tmp/three.csv" "$tmp/three.csv" -o "$tmp/g" --size 64x48 --msaa 0 --quiet
+rm -rf "$tmp/g/frames"
+check "grid.json refused without --force" 2 "$RR" grid "$tmp/three.csv" "$tmp/three.csv" -o "$tmp/g" \
+    --size 64x48 --msaa 0 --quiet
+expect_err "g/grid.json: already exists"
+
+# compare: an earlier report (report.json / index.html) is replaced only with --force
+check "compare report" 0 "$RR" compare "$tmp/three.csv" "$tmp/three.csv" -o "$tmp/cmp" --quiet
+check "compare report refused without --force" 2 "$RR" compare "$tmp/three.csv" "$tmp/three.csv" \
+    -o "$tmp/cmp" --quiet
+expect_err "cmp/report.json: already exists \(an earlier report\); use --force"
+rm "$tmp/cmp/report.json"
+check "compare index.html refused without --force" 2 "$RR" compare "$tmp/three.csv" "$tmp/three.csv" \
+    -o "$tmp/cmp" --quiet
+expect_err "cmp/index.html: already exists"
+check "compare --force" 0 "$RR" compare "$tmp/three.csv" "$tmp/three.csv" -o "$tmp/cmp" --quiet --force
+# figures: every figure file and the report
+mkdir -p "$tmp/run1" && cp "$tmp/three.csv" "$tmp/run1/trajectory.csv"
+FIG="figures $tmp/run1 -c phi -f png --dpi 30 --size 3x2 --report R.md --quiet"
+check "figures" 0 "$RR" $FIG -o "$tmp/fig"
+check "figures refused without --force" 2 "$RR" $FIG -o "$tmp/fig"
+expect_err "fig/phi.png: already exists; use --force"
+rm "$tmp/fig/phi.png"
+check "figure report refused without --force" 2 "$RR" $FIG -o "$tmp/fig"
+expect_err "fig/R.md: already exists"
+check "figures --force" 0 "$RR" $FIG -o "$tmp/fig" --force
+[ -s "$tmp/fig/phi.png" ] || { echo "FAIL: figures --force wrote no phi.png"; fail=1; }
+
+# two renders into one directory: the first holds the lock (flock on its journal range) while
+# it writes, the second refuses, naming the holder, even with --force
+printf 't_s,phi_rad\n0,0\n4,0.1\n' > "$tmp/four_s.csv"
+"$RR" render "$tmp/four_s.csv" -o "$tmp/lk" --size 320x240 --quiet >"$tmp/lk.out" 2>&1 &
+lk_pid=$!
+for _ in $(seq 100); do [ -e "$tmp/lk/frames.json" ] && break; sleep 0.1; done
+check "second render into the same directory refuses" 2 "$RR" render "$tmp/four_s.csv" -o "$tmp/lk" \
+    --size 320x240 --quiet --force
+expect_err "another rollreplay \(pid $lk_pid\) is drawing frames 0\.\.120 into"
+kill -TERM "$lk_pid" 2>/dev/null
+wait "$lk_pid" 2>/dev/null
+# disjoint shards may run at once
+"$RR" render "$tmp/three.csv" -o "$tmp/sh" --size 64x48 --msaa 0 --quiet --shard 0/2 >"$tmp/sh0" 2>&1 &
+sh_pid=$!
+check "a disjoint shard runs beside another" 0 "$RR" render "$tmp/three.csv" -o "$tmp/sh" --size 64x48 \
+    --msaa 0 --quiet --shard 1/2
+wait "$sh_pid" || { echo "FAIL: shard 0 beside shard 1"; cat "$tmp/sh0"; fail=1; }
+
 echo "---"
 [ "$fail" -eq 0 ] && echo "all hardening checks passed"
 exit "$fail"

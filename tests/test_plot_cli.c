@@ -145,6 +145,9 @@ int main(void) {
     const char *bd = getenv("RR_BUILD_DIR");
     snprintf(outdir, sizeof outdir, "%s/test_plot_cli_out", bd ? bd : ".");
     rr_diag d;
+    char cmd[1200];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", outdir); /* figures refuse to overwrite (--force) */
+    RR_CHECK(system(cmd) == 0);
     rr_mkdirs(outdir, &d);
     RR_RUN(test_bad);
     RR_RUN(test_adhoc);

@@ -379,6 +379,10 @@ typedef struct rr_plot_stats {
 /* Draws every figure of a loaded set into outdir (created) in the set's formats, and writes the
  * report when the set names one. Returns RR_OK or the first error. Nullable: st, d. */
 int rr_plot_set_make(const rr_plot_set *s, const char *outdir, rr_plot_stats *st, rr_diag *d);
+/* Every file rr_plot_set_make would write into outdir (each figure in each format, the NAME.md
+ * side files, the report) refused if it exists: RR_OK, or RR_EEXIST naming the first such file
+ * and --force. Called before anything is drawn, unless the user said --force. Nullable: d. */
+int rr_plot_set_outputs_free(const rr_plot_set *s, const char *outdir, rr_diag *d);
 /* Builds the rr_plot_figure of figure k (borrowing the set's arrays; scratch holds converted
  * values and must hold at least rr_plot_fig_scratch_len(s, k) doubles). */
 size_t rr_plot_fig_scratch_len(const rr_plot_set *s, int k);

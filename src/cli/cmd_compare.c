@@ -27,6 +27,7 @@ static void usage(FILE *f) {
             "Exit status: 0 within tolerance, 1 different, 2 error.\n"
             "  -o DIFFDIR               write report.json, index.html and img/ (A, B, diff of\n"
             "                           each differing frame) into DIFFDIR\n"
+            "  --force                  replace an earlier report in DIFFDIR\n"
             "  --threshold T            YIQ colour threshold 0..1 (default 0.1)\n"
             "  --include-aa             count anti-aliased pixels as differences\n"
             "  --max-diff-pixels N      pass with at most N differing pixels per frame\n"
@@ -248,7 +249,7 @@ static int update_frames(const char *dir_a, const char *dir_b, const rr_frameset
 
 int cmd_compare(int argc, char **argv) {
     const char *pa = NULL, *pb = NULL, *diffdir = NULL, *mask_png = NULL;
-    int update = 0, quiet = 0, verbose = 0, allow_settings = 0;
+    int update = 0, quiet = 0, verbose = 0, allow_settings = 0, force = 0;
     rr_image_compare_opts o;
     rr_image_compare_opts_default(&o);
     rr_traj_compare_opts to;
@@ -265,6 +266,8 @@ int cmd_compare(int argc, char **argv) {
         } else if (!strcmp(a, "-o") && v) {
             diffdir = v;
             i++;
+        } else if (!strcmp(a, "--force")) {
+            force = 1;
         } else if (!strcmp(a, "--threshold") && v) {
             o.threshold = strtod(v, &end);
             if (*end || !(o.threshold >= 0 && o.threshold <= 1)) {
@@ -467,7 +470,7 @@ int cmd_compare(int argc, char **argv) {
         run_frames(pb, fb, sizeof fb);
     }
 
-    if (diffdir && (st = rr_compare_diffdir_begin(diffdir, tmpdir, sizeof tmpdir, &d))) {
+    if (diffdir && (st = rr_compare_diffdir_begin(diffdir, force, tmpdir, sizeof tmpdir, &d))) {
         rr_cli_error("compare: -o", st, &d);
         rr_image_free(&mask);
         return 2;

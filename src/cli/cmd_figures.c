@@ -24,6 +24,7 @@ static void figures_usage(FILE *f) {
            "options:\n"
            "  -o, --output DIR      output directory (default: the spec's output:, else\n"
            "                        out/figures)\n"
+           "      --force           overwrite figures and the report already in DIR\n"
            "  -c, --channels LIST   ad-hoc: channels, one figure each (default ay,phi,p,r)\n"
            "  -x, --x CHANNEL       ad-hoc: channel on the x axis (default t)\n"
            "      --cycles LIST     ad-hoc: per-cycle statistics, one figure each (min_rcf,\n"
@@ -169,7 +170,7 @@ int cmd_figures(int argc, char **argv) {
     const char *outdir = NULL, *channels = "ay,phi,p,r", *xch = "t", *cycles = NULL,
                *formats = NULL, *report = NULL, *labels = NULL, *family = NULL, *preset = NULL;
     int no_title = 0, no_caption = 0, legend = -1, svg_text = 0;
-    int compare = 0, quiet = 0, grid = -1, angles = -2, simulate = 0;
+    int compare = 0, quiet = 0, grid = -1, angles = -2, simulate = 0, force = 0;
     double dpi = NAN, w_in = NAN, h_in = NAN, font = NAN;
     int npos = 0;
     const char **pos = calloc((size_t)argc + 1, sizeof *pos);
@@ -197,6 +198,8 @@ int cmd_figures(int argc, char **argv) {
         } else if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
             NEEDV();
             outdir = v;
+        } else if (!strcmp(a, "--force")) {
+            force = 1;
         } else if (!strcmp(a, "-c") || !strcmp(a, "--channels")) {
             NEEDV();
             channels = v;
@@ -482,6 +485,10 @@ int cmd_figures(int argc, char **argv) {
             printf("rollreplay: figures: sweep %s: %d figures, %d files in %s (%.2f s)\n", pos[0],
                    st.n_figures, st.n_files, outdir, st.seconds);
         status = 0;
+        goto out;
+    }
+    if (!force && (rc = rr_plot_set_outputs_free(s, outdir, &d)) != RR_OK) {
+        rr_cli_error("figures", rc, &d);
         goto out;
     }
     if (simulate && (rc = simulate_scenes(s, quiet)) != 0) {

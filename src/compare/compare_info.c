@@ -226,7 +226,7 @@ static int rm_tree(const char *path) {
     return nftw(path, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
 }
 
-int rr_compare_diffdir_begin(const char *diffdir, char *tmp, size_t n, rr_diag *d) {
+int rr_compare_diffdir_begin(const char *diffdir, int force, char *tmp, size_t n, rr_diag *d) {
     struct stat sb;
     if (stat(diffdir, &sb) == 0) {
         if (!S_ISDIR(sb.st_mode)) {
@@ -243,9 +243,18 @@ int rr_compare_diffdir_begin(const char *diffdir, char *tmp, size_t n, rr_diag *
                 entries++;
         if (dd)
             closedir(dd);
-        if (entries && stat(rj, &sb) != 0) {
+        char ih[1200];
+        snprintf(ih, sizeof ih, "%.1100s/index.html", diffdir);
+        if (!force && (stat(rj, &sb) == 0 || stat(ih, &sb) == 0)) {
+            rr_diag_set(d, stat(rj, &sb) == 0 ? rj : ih, 0, NULL, NULL, NULL,
+                        "already exists (an earlier report); use --force to replace the report, "
+                        "or -o another directory");
+            return RR_EEXIST;
+        }
+        if (entries && stat(rj, &sb) != 0 && stat(ih, &sb) != 0) {
             rr_diag_set(d, diffdir, 0, NULL, NULL, NULL,
-                        "holds files that are not a compare report (no report.json): give an "
+                        "holds files that are not a compare report (no report.json or index.html): "
+                        "give an "
                         "empty or new directory");
             return RR_EEXIST;
         }

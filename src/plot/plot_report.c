@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "plot_internal.h"
 #include "rollreplay/rr_io.h"
@@ -409,4 +410,32 @@ done:
     if (st)
         *st = local;
     return rc;
+}
+
+int rr_plot_set_outputs_free(const rr_plot_set *s, const char *outdir, rr_diag *d) {
+    RR_ASSERT(s && outdir);
+    char path[1200];
+    struct stat sb;
+    for (int k = 0; k < s->n_figs; k++) {
+        const rr_plot_fig_spec *fs = &s->fig[k];
+        for (int fmt = -1; fmt < 3; fmt++) {
+            if (fmt < 0 && !(s->no_title || s->no_caption))
+                continue;
+            if (fmt >= 0 && !(s->formats & (1u << fmt)))
+                continue;
+            snprintf(path, sizeof path, "%.1000s/%s.%s", outdir, fs->name,
+                     fmt < 0 ? "md" : rr_plot_format_ext((rr_plot_format)fmt));
+            if (lstat(path, &sb) == 0)
+                goto taken;
+        }
+    }
+    if (!s->report[0])
+        return RR_OK;
+    snprintf(path, sizeof path, "%.1000s/%s", outdir, s->report);
+    if (lstat(path, &sb) != 0)
+        return RR_OK;
+taken:
+    rr_diag_set(d, path, 0, NULL, NULL, NULL,
+                "already exists; use --force to overwrite the figures, or -o another directory");
+    return RR_EEXIST;
 }

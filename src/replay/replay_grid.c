@@ -15,6 +15,7 @@
 
 #include <json-c/json.h>
 
+#include "replay_internal.h"
 #include "rollreplay/rr_hud.h"
 #include "rollreplay/rr_io.h"
 #include "rollreplay/rr_render.h"
@@ -146,6 +147,11 @@ int rr_replay_grid(const char *const *run_paths, const char *const *labels_in, i
         goto done;
     if (cols < 1)
         cols = n <= 3 ? n : (int)ceil(sqrt((double)n));
+    {
+        const char *names[] = {"grid.json", "frames.csv", NULL};
+        if ((st = rr_replay_outputs_free(outdir, o, names, d)))
+            goto done;
+    }
     for (int k = 0; k < n; k++) {
         if ((st = load_run(&runs[k], run_paths[k], labels_in ? labels_in[k] : NULL, o, &res->what,
                            d)))

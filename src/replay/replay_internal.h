@@ -11,6 +11,12 @@
 #include "rollreplay/rr_replay.h"
 
 /* DIR/journal/part_AAAAAA-BBBBBB.<ext> (ext: json, log, csv, lock) */
+/* Every output a replay is about to write is refused if it exists, unless o->force or
+ * o->resume: the video file o->video, and outdir/NAME for each name of the NULL-terminated list
+ * (frames.json, frames.csv, keyframes.png, grid.json). Checked before anything is drawn. Returns
+ * RR_OK or RR_EEXIST (d names the file and the options). */
+int rr_replay_outputs_free(const char *outdir, const rr_replay_opts *o, const char *const *names,
+                           rr_diag *d);
 void rj_part_path(char *buf, size_t n, const char *outdir, long a, long b, const char *ext);
 /* DIR/frames/frame_%06ld.png */
 void rj_frame_path(char *buf, size_t n, const char *outdir, long j);

@@ -333,6 +333,18 @@ int rr_replay_render(rr_traj *tr, const rr_replay_source *src, const rr_replay_o
     res->last = last;
     res->partial = !(first == 0 && last == count - 1);
 
+    {
+        /* what this render writes, refused where it exists (before the renderer starts) */
+        const char *whole[] = {"frames.json", "frames.csv", "keyframes.png", NULL};
+        const char *part0[] = {"keyframes.png", NULL};
+        const char *const *names = !res->partial                ? whole
+                                   : first == 0 && o->keyframes ? part0
+                                                                : NULL;
+        if ((st = rr_replay_outputs_free(src->outdir, o, names, d))) {
+            rr_view_free(&view);
+            return st;
+        }
+    }
     rr_replay_painter *painter = NULL;
     rr_replay_seq *seq = NULL;
     rr_frames_csv *fcsv = NULL;

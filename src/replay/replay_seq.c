@@ -100,6 +100,40 @@ static int prepare_dir(const char *dir, int force, long a, long b, long count, i
     return st;
 }
 
+int rr_replay_outputs_free(const char *outdir, const rr_replay_opts *o, const char *const *names,
+                           rr_diag *d) {
+    if (o->force || o->resume)
+        return RR_OK;
+    struct stat sb;
+    char p[1200];
+    /* frames there: the frame check of rr_replay_seq_open refuses, pointing to --resume */
+    snprintf(p, sizeof p, "%.1000s/frames", outdir);
+    DIR *dd = opendir(p);
+    if (dd) {
+        struct dirent *e;
+        int frames = 0;
+        while (!frames && (e = readdir(dd)))
+            frames = frame_index(e->d_name) >= 0;
+        closedir(dd);
+        if (frames)
+            return RR_OK;
+    }
+    const char *taken = NULL;
+    if (o->video && lstat(o->video, &sb) == 0)
+        taken = o->video;
+    for (int i = 0; !taken && names && names[i]; i++) {
+        snprintf(p, sizeof p, "%.1000s/%s", outdir, names[i]);
+        if (lstat(p, &sb) == 0)
+            taken = p;
+    }
+    if (!taken)
+        return RR_OK;
+    rr_diag_set(d, taken, 0, NULL, NULL, NULL,
+                "already exists; use --force to overwrite it, --resume to finish the render it "
+                "belongs to, or -o / another file name");
+    return RR_EEXIST;
+}
+
 /* ---------------------------------------------------------------- the writer's side */
 /* frame j to the PNG sequence (temporary name, fsync, rename) and the video, then its record */
 static int seq_write(const rr_image *img, long j, void *user) {

@@ -70,7 +70,9 @@ grep -q 'm/s²' "$tmp/out" && grep -q 'N·m' "$tmp/out" && grep -q 'm²/s²' "$t
 # a reused report directory holds only the new report
 "$RR" compare "$tmp/a" "$tmp/c" -o "$tmp/diff" >/dev/null 2>&1
 n1=$(ls "$tmp/diff/img" 2>/dev/null | wc -l)
-"$RR" compare "$tmp/a" "$tmp/b" -o "$tmp/diff" >/dev/null 2>&1
+check "an earlier report refused without --force" 2 'report.json: already exists \(an earlier report\); use --force' \
+    "$RR" compare "$tmp/a" "$tmp/b" -o "$tmp/diff"
+"$RR" compare "$tmp/a" "$tmp/b" -o "$tmp/diff" --force >/dev/null 2>&1
 n2=$(ls "$tmp/diff/img" 2>/dev/null | wc -l)
 [ "$n1" -gt 0 ] && [ "$n2" -eq 0 ] && grep -q '"exit_status": 0' "$tmp/diff/report.json" &&
     echo "ok   reused DIFFDIR: $n1 images of the first report gone, only the new report there" ||
