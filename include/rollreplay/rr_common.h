@@ -21,8 +21,10 @@ extern "C" {
 #endif
 
 /* Status codes: a fallible call returns int, RR_OK = 0 on success (never 1, never a count),
- * errors positive. The one table: X(name, description) in value order; the enum and
- * rr_strerror are both generated from it, so a code cannot be added without its text. */
+ * errors positive. A query that cannot fail (has, is, find, count) returns its answer instead,
+ * and its comment says which: 1 / 0, an index or -1, a count. The one table: X(name,
+ * description) in value order; the enum and rr_strerror are both generated from it, so a code
+ * cannot be added without its text. */
 #define RR_STATUS_CODES(X)                                                                         \
     X(RR_OK, "ok")                                                                                 \
     X(RR_EINVAL, "invalid argument")     /* invalid argument or value */                           \

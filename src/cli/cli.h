@@ -6,6 +6,7 @@
 #include <stdio.h>
 
 #include "rollreplay/rr_common.h"
+#include "rollreplay/rr_parse.h"
 
 int cmd_simulate(int argc, char **argv);
 #ifdef RR_HAVE_SWEEP
@@ -62,12 +63,11 @@ void rr_cli_progress_start(rr_cli_progress *p, const char *label, const char *un
 void rr_cli_progress_update(rr_cli_progress *p, double done);
 void rr_cli_progress_finish(rr_cli_progress *p, double done);
 
-/* Option values: a finite number (1 on success), an integer in [lo, hi], a time range "a:b"
- * with a <= b. rr_cli_bad_value prints "rollreplay: [cmd: ]opt: expected X, got 'val'" and
- * returns the exit status 2. Nullable: cmd. */
-int rr_cli_parse_num(const char *s, double *out);
-int rr_cli_parse_int(const char *s, int lo, int hi, int *out);
-int rr_cli_parse_time_range(const char *s, double *ta, double *tb);
+/* Option values go through rr_parse.h (rr_parse_double, rr_parse_int: RR_OK or the reason).
+ * A time range "a:b" with a <= b: RR_OK (*ta, *tb set), RR_EPARSE or RR_ERANGE (b < a).
+ * rr_cli_bad_value prints "rollreplay: [cmd: ]opt: expected X, got 'val'" and returns the exit
+ * status 2. Nullable: cmd. */
+int rr_cli_time_range(const char *s, double *ta, double *tb);
 int rr_cli_bad_value(const char *cmd, const char *opt, const char *val, const char *expected);
 
 /* The budget options (rr_budget.h) a command takes: --max-frames, --max-pixels, --max-rows,

@@ -90,27 +90,25 @@ void rr_cli_progress_finish(rr_cli_progress *p, double done) {
     p->active = 0;
 }
 
-int rr_cli_parse_num(const char *s, double *out) {
-    return rr_parse_double(s, -DBL_MAX, DBL_MAX, out) == RR_OK;
-}
-
-int rr_cli_parse_int(const char *s, int lo, int hi, int *out) {
-    return rr_parse_int(s, lo, hi, out) == RR_OK;
-}
-
-int rr_cli_parse_time_range(const char *s, double *ta, double *tb) {
+int rr_cli_time_range(const char *s, double *ta, double *tb) {
     char buf[128];
-    snprintf(buf, sizeof buf, "%s", s);
+    if (snprintf(buf, sizeof buf, "%s", s) >= (int)sizeof buf)
+        return RR_EPARSE;
     char *colon = strchr(buf, ':');
     if (!colon)
-        return 0;
+        return RR_EPARSE;
     *colon = '\0';
     double a, b;
-    if (!rr_cli_parse_num(buf, &a) || !rr_cli_parse_num(colon + 1, &b) || !(b >= a))
-        return 0;
-    *ta = a;
-    *tb = b;
-    return 1;
+    int st = rr_parse_double(buf, -DBL_MAX, DBL_MAX, &a);
+    if (st == RR_OK)
+        st = rr_parse_double(colon + 1, -DBL_MAX, DBL_MAX, &b);
+    if (st == RR_OK && !(b >= a))
+        st = RR_ERANGE;
+    if (st == RR_OK) {
+        *ta = a;
+        *tb = b;
+    }
+    return st;
 }
 
 int rr_cli_bad_value(const char *cmd, const char *opt, const char *val, const char *expected) {

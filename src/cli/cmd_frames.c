@@ -52,7 +52,7 @@ int cmd_frames(int argc, char **argv) {
                                             "a file name ending in .mp4, .webm or .gif");
                 video = v;
             } else if (!strcmp(o, "--crf")) {
-                if (!rr_cli_parse_int(v, 0, 63, &vo.crf))
+                if (rr_parse_int(v, 0, 63, &vo.crf) != RR_OK)
                     return rr_cli_bad_value("frames", o, v, "an integer 0..63");
             } else if (!strcmp(o, "--codec")) {
                 vo.codec = v;

@@ -2,6 +2,7 @@
  * (several runs side by side at one time base, DIR/frames/, DIR/frames.csv, DIR/grid.json, the
  * video) is rr_replay_grid (rr_replay.h). */
 #if defined(RR_HAVE_VIDEO) && defined(RR_HAVE_REPLAY)
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -71,15 +72,17 @@ int rr_cli_grid_option(const char *cmd, int argc, char **argv, int *i, rr_replay
             return rr_cli_bad_value(cmd, o, v, "WxH with 16 <= W, H <= 4096");
     } else if (!strcmp(o, "--fps")) {
         NEED();
-        if (!rr_cli_parse_num(v, &ro->fps) || !(ro->fps > 0) || ro->fps > 1000)
+        if (rr_parse_double(v, -DBL_MAX, DBL_MAX, &ro->fps) != RR_OK || !(ro->fps > 0) ||
+            ro->fps > 1000)
             return rr_cli_bad_value(cmd, o, v, "a frame rate in (0, 1000]");
     } else if (!strcmp(o, "--slowmo")) {
         NEED();
-        if (!rr_cli_parse_num(v, &ro->slowmo) || !(ro->slowmo > 0) || ro->slowmo > 1000)
+        if (rr_parse_double(v, -DBL_MAX, DBL_MAX, &ro->slowmo) != RR_OK || !(ro->slowmo > 0) ||
+            ro->slowmo > 1000)
             return rr_cli_bad_value(cmd, o, v, "a factor in (0, 1000]");
     } else if (!strcmp(o, "--time")) {
         NEED();
-        if (!rr_cli_parse_time_range(v, &ro->t_start, &ro->t_end))
+        if (rr_cli_time_range(v, &ro->t_start, &ro->t_end) != RR_OK)
             return rr_cli_bad_value(cmd, o, v, "a:b in seconds with a <= b");
         ro->time_set = 1;
     } else if (!strcmp(o, "--camera")) {
@@ -88,7 +91,7 @@ int rr_cli_grid_option(const char *cmd, int argc, char **argv, int *i, rr_replay
             return rr_cli_bad_value(cmd, o, v, "chase, side, top, trackside or orbit");
     } else if (!strcmp(o, "--msaa")) {
         NEED();
-        if (!rr_cli_parse_int(v, 0, 4, &ro->msaa) || ro->msaa == 1 || ro->msaa == 3)
+        if (rr_parse_int(v, 0, 4, &ro->msaa) != RR_OK || ro->msaa == 1 || ro->msaa == 3)
             return rr_cli_bad_value(cmd, o, v, "0, 2 or 4");
     } else if (!strcmp(o, "--no-shadows")) {
         ro->shadows = 0;
@@ -110,7 +113,7 @@ int rr_cli_grid_option(const char *cmd, int argc, char **argv, int *i, rr_replay
         ro->png = 0;
     } else if (!strcmp(o, "--crf")) {
         NEED();
-        if (!rr_cli_parse_int(v, 0, 63, &ro->video_opts.crf))
+        if (rr_parse_int(v, 0, 63, &ro->video_opts.crf) != RR_OK)
             return rr_cli_bad_value(cmd, o, v, "an integer 0..63");
     } else if (!strcmp(o, "--codec")) {
         NEED();
@@ -120,7 +123,7 @@ int rr_cli_grid_option(const char *cmd, int argc, char **argv, int *i, rr_replay
         ro->video_opts.preset = v;
     } else if (!strcmp(o, "--png-level")) {
         NEED();
-        if (!rr_cli_parse_int(v, 0, 9, &ro->png_level))
+        if (rr_parse_int(v, 0, 9, &ro->png_level) != RR_OK)
             return rr_cli_bad_value(cmd, o, v, "an integer 0..9");
     } else if (!strcmp(o, "--force")) {
         ro->force = 1;
@@ -167,7 +170,7 @@ static int parse_args(int argc, char **argv, grid_args *a) {
             return 0;
         } else if (!strcmp(o, "--cols")) {
             NEED();
-            if (!rr_cli_parse_int(v, 1, MAX_RUNS, &a->cols))
+            if (rr_parse_int(v, 1, MAX_RUNS, &a->cols) != RR_OK)
                 return rr_cli_bad_value("grid", o, v, "an integer 1..16");
         } else if (!strcmp(o, "-o")) {
             NEED();

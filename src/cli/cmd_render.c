@@ -2,6 +2,7 @@
  * render): argument parsing only. The replay itself (frames, frames.csv, frames.json, key frames,
  * video, ghost) is rr_replay_render (rr_replay.h, docs/video.md). */
 #ifdef RR_HAVE_REPLAY
+#include <float.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -192,17 +193,19 @@ static int parse_args(int argc, char **argv, int is_run, render_args *a) {
             a->given |= RR_REPLAY_GIVEN_SIZE;
         } else if (!strcmp(o, "--fps")) {
             NEED_VALUE();
-            if (!rr_cli_parse_num(v, &ro->fps) || !(ro->fps > 0) || ro->fps > 1000)
+            if (rr_parse_double(v, -DBL_MAX, DBL_MAX, &ro->fps) != RR_OK || !(ro->fps > 0) ||
+                ro->fps > 1000)
                 return rr_cli_bad_value(NULL, o, v, "a frame rate in (0, 1000]");
             a->given |= RR_REPLAY_GIVEN_FPS;
         } else if (!strcmp(o, "--time")) {
             NEED_VALUE();
-            if (!rr_cli_parse_time_range(v, &ro->t_start, &ro->t_end))
+            if (rr_cli_time_range(v, &ro->t_start, &ro->t_end) != RR_OK)
                 return rr_cli_bad_value(NULL, o, v, "a:b in seconds with a <= b");
             ro->time_set = 1;
         } else if (!strcmp(o, "--slowmo")) {
             NEED_VALUE();
-            if (!rr_cli_parse_num(v, &ro->slowmo) || !(ro->slowmo > 0) || ro->slowmo > 1000)
+            if (rr_parse_double(v, -DBL_MAX, DBL_MAX, &ro->slowmo) != RR_OK || !(ro->slowmo > 0) ||
+                ro->slowmo > 1000)
                 return rr_cli_bad_value(NULL, o, v, "a factor in (0, 1000]");
             a->given |= RR_REPLAY_GIVEN_SLOWMO;
         } else if (!strcmp(o, "--camera")) {
@@ -221,12 +224,12 @@ static int parse_args(int argc, char **argv, int is_run, render_args *a) {
             a->given |= RR_REPLAY_GIVEN_INSET;
         } else if (!strcmp(o, "--png-level")) {
             NEED_VALUE();
-            if (!rr_cli_parse_int(v, 0, 9, &ro->png_level))
+            if (rr_parse_int(v, 0, 9, &ro->png_level) != RR_OK)
                 return rr_cli_bad_value(NULL, o, v, "an integer 0..9");
             a->given |= RR_REPLAY_GIVEN_PNG_LEVEL;
         } else if (!strcmp(o, "--msaa")) {
             NEED_VALUE();
-            if (!rr_cli_parse_int(v, 0, 4, &ro->msaa) || ro->msaa == 1 || ro->msaa == 3)
+            if (rr_parse_int(v, 0, 4, &ro->msaa) != RR_OK || ro->msaa == 1 || ro->msaa == 3)
                 return rr_cli_bad_value(NULL, o, v, "0, 2 or 4");
             a->given |= RR_REPLAY_GIVEN_MSAA;
         } else if (!strcmp(o, "--angles")) {
@@ -272,17 +275,17 @@ static int parse_args(int argc, char **argv, int is_run, render_args *a) {
             a->given |= RR_REPLAY_GIVEN_MESH_UNITS;
         } else if (!strcmp(o, "--mesh-budget")) {
             NEED_VALUE();
-            if (!rr_cli_parse_int(v, 0, 100000000, &ro->mesh_max_triangles) ||
+            if (rr_parse_int(v, 0, 100000000, &ro->mesh_max_triangles) != RR_OK ||
                 (ro->mesh_max_triangles > 0 && ro->mesh_max_triangles < 100))
                 return rr_cli_bad_value(NULL, o, v, "0 or a triangle count >= 100");
             a->given |= RR_REPLAY_GIVEN_MESH_BUDGET;
         } else if (!strcmp(o, "--mesh-memory")) {
             NEED_VALUE();
-            if (!rr_cli_parse_int(v, 16, 1048576, &ro->mesh_import_mib))
+            if (rr_parse_int(v, 16, 1048576, &ro->mesh_import_mib) != RR_OK)
                 return rr_cli_bad_value(NULL, o, v, "MiB, an integer 16..1048576");
         } else if (!strcmp(o, "--mesh-cpu")) {
             NEED_VALUE();
-            if (!rr_cli_parse_int(v, 1, 86400, &ro->mesh_import_cpu_s))
+            if (rr_parse_int(v, 1, 86400, &ro->mesh_import_cpu_s) != RR_OK)
                 return rr_cli_bad_value(NULL, o, v, "seconds, an integer 1..86400");
         } else if (!strcmp(o, "--body-color")) {
             NEED_VALUE();
@@ -320,7 +323,7 @@ static int parse_args(int argc, char **argv, int is_run, render_args *a) {
             ro->keyframes = 0;
         } else if (!strcmp(o, "--crf")) {
             NEED_VALUE();
-            if (!rr_cli_parse_int(v, 0, 63, &ro->video_opts.crf))
+            if (rr_parse_int(v, 0, 63, &ro->video_opts.crf) != RR_OK)
                 return rr_cli_bad_value(NULL, o, v, "an integer 0..63");
         } else if (!strcmp(o, "--codec")) {
             NEED_VALUE();
@@ -343,7 +346,7 @@ static int parse_args(int argc, char **argv, int is_run, render_args *a) {
             ro->resume = 1;
         } else if (!strcmp(o, "--slurm")) {
             NEED_VALUE();
-            if (!rr_cli_parse_int(v, 1, 10000, &a->slurm))
+            if (rr_parse_int(v, 1, 10000, &a->slurm) != RR_OK)
                 return rr_cli_bad_value(NULL, o, v, "a number of shards 1..10000");
         } else if (!strcmp(o, "--submit")) {
             a->submit = 1;

@@ -99,7 +99,7 @@ int cmd_sweep(int argc, char **argv) {
                 return bad(a, "", "a directory");
             outdir = argv[++i];
         } else if (!strcmp(a, "--jobs") || !strcmp(a, "-j")) {
-            if (!v || !rr_cli_parse_int(v, 1, 4096, &jobs))
+            if (!v || rr_parse_int(v, 1, 4096, &jobs) != RR_OK)
                 return bad(a, v ? v : "", "an integer from 1 to 4096");
             i++;
         } else if (!strcmp(a, "--shard")) {
@@ -129,11 +129,11 @@ int cmd_sweep(int argc, char **argv) {
         } else if (!strcmp(a, "--submit")) {
             submit = 1;
         } else if (!strcmp(a, "--tasks")) {
-            if (!v || !rr_cli_parse_int(v, 1, 1000000, &tasks))
+            if (!v || rr_parse_int(v, 1, 1000000, &tasks) != RR_OK)
                 return bad(a, v ? v : "", "an integer from 1 to 1000000");
             i++;
         } else if (!strcmp(a, "--cpus-per-task")) {
-            if (!v || !rr_cli_parse_int(v, 1, 4096, &cpus))
+            if (!v || rr_parse_int(v, 1, 4096, &cpus) != RR_OK)
                 return bad(a, v ? v : "", "an integer from 1 to 4096");
             i++;
         } else if (!strcmp(a, "--partition")) {

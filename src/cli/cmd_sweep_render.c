@@ -67,7 +67,7 @@ int cmd_sweep_render(int argc, char **argv) {
                 cases = v;
             else if (!strcmp(a, "-o"))
                 outdir = v;
-            else if (!rr_cli_parse_int(v, 1, RR_SWEEP_PICK_MAX, &cols))
+            else if (rr_parse_int(v, 1, RR_SWEEP_PICK_MAX, &cols) != RR_OK)
                 return rr_cli_bad_value("sweep render", a, v, "an integer 1..16");
         } else if ((g = rr_cli_grid_option("sweep render", argc, argv, &i, &o)) != 0) {
             if (g != 1)

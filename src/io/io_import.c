@@ -256,8 +256,8 @@ static int truthy(const char *v, int *out) {
     else if (!strcasecmp(v, "auto"))
         *out = -1;
     else
-        return 0;
-    return 1;
+        return RR_EPARSE;
+    return RR_OK;
 }
 
 int rr_import_map_option(rr_import_map *m, const char *key, const char *value, const char *origin,
@@ -275,7 +275,7 @@ int rr_import_map_option(rr_import_map *m, const char *key, const char *value, c
             return RR_EPARSE;
         }
     } else if (!strcmp(key, "units_row")) {
-        if (!truthy(value, &m->units_row)) {
+        if (truthy(value, &m->units_row) != RR_OK) {
             rr_diag_set(d, org, line, key, "true, false or auto", value, NULL);
             return RR_EPARSE;
         }

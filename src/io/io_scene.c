@@ -748,27 +748,29 @@ static void quote(char *buf, size_t n, const scalar *s) {
         snprintf(buf, n, "\"%.200s\"", s->text);
 }
 
+/* a plain scalar as a number: YAML's .nan / .inf spellings, else the whole text by strtod (the
+ * range checks come later, with the key's limits). RR_OK or RR_EPARSE. */
 static int parse_num(const scalar *s, double *out) {
     if (!s->plain || s->is_null)
-        return 0;
+        return RR_EPARSE;
     const char *t = s->text;
     if (!strcmp(t, ".nan") || !strcmp(t, ".NaN") || !strcmp(t, ".NAN")) {
         *out = NAN;
-        return 1;
+        return RR_OK;
     }
     int neg = t[0] == '-';
     const char *u = (t[0] == '-' || t[0] == '+') ? t + 1 : t;
     if (!strcmp(u, ".inf") || !strcmp(u, ".Inf") || !strcmp(u, ".INF")) {
         *out = neg ? -INFINITY : INFINITY;
-        return 1;
+        return RR_OK;
     }
     char *end = NULL;
     errno = 0;
     double v = strtod(t, &end);
     if (end == t || *end != '\0')
-        return 0;
+        return RR_EPARSE;
     *out = v;
-    return 1;
+    return RR_OK;
 }
 
 static int range_ok(const rr_scene_key *kd, double v, char *exp, size_t n) {
@@ -829,7 +831,7 @@ static int apply(ctx *c, const assign *a) {
     switch (kd->type) {
     case RR_KT_NUM: {
         double scale = kd->scale != 0 ? kd->scale : 1.0;
-        if (!parse_num(s, &v)) {
+        if (parse_num(s, &v) != RR_OK) {
             snprintf(exp, sizeof exp, "a number%s%s", kd->unit[0] ? " in " : "", kd->unit);
             return err(c, RR_EPARSE, a->file, a->line, a->key, exp, found, NULL);
         }
@@ -847,14 +849,14 @@ static int apply(ctx *c, const assign *a) {
                            "a number or a list of 4 numbers", found, NULL);
             }
             for (int i = 0; i < 4; i++) {
-                if (!parse_num(&a->items[i], &vals[i])) {
+                if (parse_num(&a->items[i], &vals[i]) != RR_OK) {
                     quote(found, sizeof found, &a->items[i]);
                     return err(c, RR_EPARSE, a->file, a->line, a->key, "a list of 4 numbers", found,
                                NULL);
                 }
             }
         } else {
-            if (!parse_num(s, &vals[0]))
+            if (parse_num(s, &vals[0]) != RR_OK)
                 return err(c, RR_EPARSE, a->file, a->line, a->key,
                            "a number or a list of 4 numbers", found, NULL);
             vals[1] = vals[2] = vals[3] = vals[0];
@@ -941,7 +943,7 @@ static int apply(ctx *c, const assign *a) {
         break;
     }
     case RR_KT_SCALING: {
-        if (!parse_num(s, &v))
+        if (parse_num(s, &v) != RR_OK)
             return err(c, RR_EPARSE, a->file, a->line, a->key, "a number", found, NULL);
         if (!isfinite(v))
             return err(c, RR_ERANGE, a->file, a->line, a->key, "a finite number", s->text, NULL);

@@ -26,7 +26,8 @@ int rr_derivs_cached(const rr_model *m, const rr_model_cache *c, const double s[
                      double swa, double ds[RR_NSTATE], rr_outputs *out);
 
 /* Shared by the 9-DOF and 3-DOF models (sim_wheel.c). */
-/* Solves the n x n SPD system A x = b in place by Cholesky; 0, or -1 if A is not SPD. */
+/* Solves the n x n SPD system A x = b in place by Cholesky: RR_OK, or RR_ENONFINITE if A is not
+ * SPD. */
 int rr_chol_solve(int n, double A[5][5], double b[5]);
 /* Slip angle of a wheel at (xi, yi) steered by delta: eqs. 26-27 or atan2 (model option). */
 double rr_slip_angle(const rr_model *m, double v, double r, double xi, double yi, double delta);

@@ -122,8 +122,9 @@ int rr_segel_derivs(const rr_model *m, const rr_model_cache *mc, const double s[
     M[2][2] += mu * e * e + sp.Izz_u;
     f[0] -= mu * r * u0;
     f[2] -= mu * (-e) * r * u0;
-    if (rr_chol_solve(3, M, f) != 0)
-        return RR_ENONFINITE;
+    int rc = rr_chol_solve(3, M, f);
+    if (rc != RR_OK)
+        return rc;
     const double vd = f[0], pd = f[1], rd = f[2];
 
     memset(ds, 0, sizeof(double) * RR_NSTATE);

@@ -43,8 +43,8 @@ void rr_model_cache_init(const rr_model *m, rr_model_cache *c) {
     rr_segel_from_vehicle(veh, &c->segel);
 }
 
-/* Solves the n x n SPD system A x = b in place (b becomes x) by Cholesky. Returns 0, or -1 if A
- * is not positive definite. Only the lower triangle of L is written and read. */
+/* Solves the n x n SPD system A x = b in place (b becomes x) by Cholesky. Returns RR_OK, or
+ * RR_ENONFINITE if A is not positive definite. Only the lower triangle of L is written and read. */
 int rr_chol_solve(int n, double A[5][5], double b[5]) {
     double L[5][5];
     for (int i = 0; i < n; i++) {
@@ -54,7 +54,7 @@ int rr_chol_solve(int n, double A[5][5], double b[5]) {
                 s -= L[i][k] * L[j][k];
             if (i == j) {
                 if (!(s > 0))
-                    return -1;
+                    return RR_ENONFINITE;
                 L[i][i] = sqrt(s);
             } else {
                 L[i][j] = s / L[j][j];
@@ -73,7 +73,7 @@ int rr_chol_solve(int n, double A[5][5], double b[5]) {
             s -= L[k][i] * b[k];
         b[i] = s / L[i][i];
     }
-    return 0;
+    return RR_OK;
 }
 
 /* Slip angle per wheel (ISO-W, tyre axes of the steered wheel). */
