@@ -103,10 +103,15 @@ static void test_field(void) {
         for (int c = 0; c < 3; c++)
             RR_CHECK_NEAR(q[c], rgb[c] * 255, 2.5, 0);
     }
-    /* the blank cell stays white */
-    rr_plot_map(&f, &L, 0, RR_PLOT_PNG, 0.5, 2.5, &x, &y);
+    /* the cell with a missing corner: blank nearest to it, the nearest node's band elsewhere */
+    rr_plot_map(&f, &L, 0, RR_PLOT_PNG, 0.25, 2.75, &x, &y);
     const unsigned char *q = px_at(&im, x, y);
     RR_CHECK(q[0] == 255 && q[1] == 255 && q[2] == 255);
+    rr_plot_map(&f, &L, 0, RR_PLOT_PNG, 0.8, 2.2, &x, &y);
+    q = px_at(&im, x, y);
+    expected_color(-1, -3, 3, 1, rgb); /* node (1, 2) */
+    for (int c = 0; c < 3; c++)
+        RR_CHECK_NEAR(q[c], rgb[c] * 255, 2.5, 0);
     /* the zero contour is the diagonal: dark on it, not dark a little off it */
     for (double t = 0.2; t < 2.0; t += 0.3) {
         if (t > 0.9 && t < 1.6)
@@ -268,12 +273,98 @@ static void test_sweep_make(void) {
     free(style);
 }
 
+/* a figure set pointing at sweep columns: lines per value of a key, a map; errors at the line */
+static void test_set_columns(void) {
+    rr_diag d;
+    const char *dir = build_path("setsweep");
+    RR_CHECK(rr_mkdirs(dir, &d) == RR_OK);
+    char path[1400], spec[1400], text[4096];
+    snprintf(path, sizeof path, "%.1200s/results.csv", dir);
+    RR_CHECK(write_text(path, table3x3) == 0);
+    snprintf(spec, sizeof spec, "%.1200s/set.yaml", dir);
+    snprintf(text, sizeof text,
+             "title: sweep columns\n"
+             "formats: [png]\n"
+             "runs:\n"
+             "  s: {path: %s, label: tiny}\n"
+             "figures:\n"
+             "  - name: lines\n"
+             "    panels:\n"
+             "      - {x: a_kmh, y: min_rcf, by: b, runs: [s]}\n"
+             "  - name: map\n"
+             "    panels:\n"
+             "      - {map: min_rcf, x: a_kmh, y: b, runs: [s]}\n",
+             dir);
+    RR_CHECK(write_text(spec, text) == 0);
+    rr_plot_set *s = calloc(1, sizeof *s);
+    rr_plot_set_init(s);
+    rr_diag_clear(&d);
+    RR_CHECK_MSG(rr_plot_set_load(spec, s, &d) == RR_OK, "%s:%d %s %s", d.file, d.line, d.key,
+                 d.msg);
+    RR_CHECK(s->n_runs == 1 && s->run[0].is_sweep);
+    RR_CHECK(s->fig[0].panel[0].kind == RR_PANEL_SWEEP &&
+             s->fig[1].panel[0].kind == RR_PANEL_SWEEP_MAP);
+    RR_CHECK_MSG(rr_plot_set_load_runs(s, &d) == RR_OK, "%s", d.msg);
+    /* the line figure: one series per value of b, points = the cases with that b, sorted by a */
+    rr_plot_figure *f = calloc(1, sizeof *f);
+    double *scratch = malloc((rr_plot_fig_scratch_len(s, 0) + 1) * sizeof *scratch);
+    RR_CHECK(rr_plot_fig_build(s, 0, f, scratch, &d) == RR_OK);
+    RR_CHECK(f->panel[0].n_series == 3);
+    const rr_plot_series *se = &f->panel[0].series[1]; /* b = 2: min_rcf = a/10 - 2 */
+    RR_CHECK(se->n == 3 && !strcmp(se->label, "b = 2"));
+    for (int k = 0; k < se->n && se->n == 3; k++) {
+        RR_CHECK_NEAR(se->x[k], 10.0 * (k + 1), 0, 0);
+        RR_CHECK_NEAR(se->y[k], (k + 1) - 2.0, 0, 0);
+    }
+    free(scratch);
+    /* the map: the field on the 3 x 3 grid, the spun-out case marked */
+    scratch = malloc((rr_plot_fig_scratch_len(s, 1) + 1) * sizeof *scratch);
+    RR_CHECK(rr_plot_fig_build(s, 1, f, scratch, &d) == RR_OK);
+    const rr_plot_field *fz = f->panel[0].field;
+    RR_CHECK(fz && fz->nx == 3 && fz->ny == 3 && fz->level == 0);
+    if (fz && fz->nx == 3)
+        RR_CHECK_NEAR(fz->z[0 * 3 + 2], 2, 0, 0); /* a = 30, b = 1 */
+    RR_CHECK(f->panel[0].n_series == 1 && f->panel[0].series[0].n == 1);
+    free(scratch);
+    free(f);
+    rr_plot_stats st;
+    char out[1400];
+    snprintf(out, sizeof out, "%.1200s/out", dir);
+    RR_CHECK(rr_plot_set_make(s, out, &st, &d) == RR_OK && st.n_figures == 2);
+    rr_plot_set_free(s);
+    /* a column the table lacks: its spec line and key */
+    char *bad = strstr(text, "y: min_rcf, by");
+    memcpy(bad, "y: min_rcx", 10);
+    RR_CHECK(write_text(spec, text) == 0);
+    rr_plot_set_init(s);
+    RR_CHECK(rr_plot_set_load(spec, s, &d) == RR_OK);
+    rr_diag_clear(&d);
+    RR_CHECK(rr_plot_set_load_runs(s, &d) == RR_ENOTFOUND);
+    RR_CHECK(d.line == 8 && !strcmp(d.key, "panels.y") && !strcmp(d.found, "min_rcx"));
+    rr_plot_set_free(s);
+    /* by on a run that is not a sweep */
+    snprintf(text, sizeof text,
+             "runs:\n"
+             "  r: out/somewhere\n"
+             "figures:\n"
+             "  - name: x\n"
+             "    panels:\n"
+             "      - {y: phi, by: speed_kmh, runs: [r]}\n");
+    RR_CHECK(write_text(spec, text) == 0);
+    rr_plot_set_init(s);
+    rr_diag_clear(&d);
+    RR_CHECK(rr_plot_set_load(spec, s, &d) == RR_EPARSE);
+    RR_CHECK(d.line == 6 && !strcmp(d.key, "panels.by"));
+    free(s);
+}
+
 int main(void) {
     rr_diag d;
     rr_mkdirs(build_path(""), &d);
     RR_RUN(test_field);
     RR_RUN(test_table);
     RR_RUN(test_sweep_make);
+    RR_RUN(test_set_columns);
     rr_plot_release_fonts();
     return RR_TEST_RESULT();
 }

@@ -28,6 +28,7 @@
 #define RR_PLOT_H
 
 #include "rr_common.h"
+#include "rr_io.h"
 #include "rr_rules.h"
 #include "rr_traj.h"
 
@@ -102,8 +103,9 @@ typedef struct rr_plot_span {
  * right of the panel. The arrays are borrowed like a series'. */
 typedef struct rr_plot_field {
     const double *x, *y; /* nx and ny node coordinates, strictly increasing */
-    const double *z;     /* nx * ny values, z[j * nx + i] at (x[i], y[j]); NAN = no value (the
-                          * cells around it are left blank) */
+    const double *z;     /* nx * ny values, z[j * nx + i] at (x[i], y[j]); NAN = no value: the
+                          * cells around it fall back to each pixel's nearest node, and the
+                          * quarter cells nearest to it stay blank */
     int nx, ny;
     double zmin, zmax;    /* colour scale, NAN = the data's range (widened to nice ticks) */
     int diverging;        /* 1: blue above the contour level, red below it (e.g. RCF at 0) */
@@ -146,6 +148,7 @@ typedef struct rr_plot_figure {
     double margin_pt[4];
     int n_panels;
     rr_plot_panel panel[RR_PLOT_MAX_PANELS];
+    rr_plot_field field_store[RR_PLOT_MAX_PANELS]; /* fields the figure builder fills */
 } rr_plot_figure;
 
 /* Final geometry of a figure, in points (origin top-left). */
@@ -243,9 +246,12 @@ int rr_plot_cycles_from_traj(const rr_traj *tr, double t_spinout, rr_cycle_stats
 #define RR_PLOT_MAX_YCH 4
 
 typedef enum rr_plot_panel_kind {
-    RR_PANEL_TIME = 0,  /* channels against time */
-    RR_PANEL_XY = 1,    /* channels against another channel */
-    RR_PANEL_CYCLES = 2 /* one per-cycle statistic against cycle number */
+    RR_PANEL_TIME = 0,     /* channels against time */
+    RR_PANEL_XY = 1,       /* channels against another channel */
+    RR_PANEL_CYCLES = 2,   /* one per-cycle statistic against cycle number */
+    RR_PANEL_SWEEP = 3,    /* sweep runs: results.csv columns y against column x (one line per
+                            * value of column by) */
+    RR_PANEL_SWEEP_MAP = 4 /* sweep run: a filled map of column map over columns x and y */
 } rr_plot_panel_kind;
 
 typedef enum rr_plot_cycle_stat {
@@ -273,6 +279,8 @@ typedef struct rr_plot_run {
     int n_cycles;
     rr_cycle_stats cycles[RR_MAX_CYCLES];
     int cycles_source; /* 0 none, 1 summary.json, 2 recomputed from the trajectory */
+    int is_sweep;      /* 1: path is a sweep directory; table holds its results.csv */
+    rr_table table;
 } rr_plot_run;
 
 typedef struct rr_plot_panel_spec {
@@ -288,6 +296,8 @@ typedef struct rr_plot_panel_spec {
     double ylim[2], xlim[2];     /* NAN = automatic */
     double weight;
     int line;
+    /* sweep panels: results.csv column names (x, y, by, the mapped column) */
+    char col_x[96], col_y[RR_PLOT_MAX_YCH][96], col_by[96], col_map[96];
 } rr_plot_panel_spec;
 
 typedef struct rr_plot_fig_spec {

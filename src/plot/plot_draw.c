@@ -1092,7 +1092,8 @@ static double bilinear(const rr_plot_field *fz, int ci, double fx, int cj, doubl
 }
 
 /* the filled map: an image at the device resolution (at least 2 px per point) painted into the
- * plot area; pixels outside the grid or in a cell with a missing corner stay transparent */
+ * plot area; in a cell with a missing corner each pixel takes its nearest node's value, and
+ * stays transparent where that node has none (as outside the grid) */
 static void draw_field(cairo_t *cr, const rr_plot_layout *L, int i, const rr_plot_field *fz) {
     const double x0 = L->panel[i].x, y0 = L->panel[i].y, w = L->panel[i].w, h = L->panel[i].h;
     double sx = 1, sy = 0;
@@ -1128,6 +1129,8 @@ static void draw_field(cairo_t *cr, const rr_plot_layout *L, int i, const rr_plo
             if (cj < 0 || cx[u] < 0)
                 continue;
             double z = bilinear(fz, cx[u], fxs[u], cj, fy);
+            if (!isfinite(z)) /* a corner has no value: the nearest node's value, if it has one */
+                z = fz->z[(cj + (fy >= 0.5)) * fz->nx + cx[u] + (fxs[u] >= 0.5)];
             if (!isfinite(z))
                 continue;
             double rgb[3];

@@ -48,7 +48,10 @@ void rr_plot_set_free(rr_plot_set *s) {
         return;
     for (int i = 0; i < s->n_runs; i++)
         if (s->run[i].loaded) {
-            rr_traj_free(&s->run[i].traj);
+            if (s->run[i].is_sweep)
+                rr_table_free(&s->run[i].table);
+            else
+                rr_traj_free(&s->run[i].traj);
             s->run[i].loaded = 0;
         }
 }
@@ -106,7 +109,13 @@ int rr_plot_set_add_run(rr_plot_set *s, const char *id, const char *path, const 
     } else {
         size_t l = strlen(path);
         const char *sep = l && path[l - 1] == '/' ? "" : "/";
-        snprintf(r->traj_path, sizeof r->traj_path, "%s%strajectory.csv", path, sep);
+        char res[1100];
+        struct stat st;
+        snprintf(res, sizeof res, "%.1000s%sresults.csv", path, sep);
+        /* a sweep directory: its results table stands in for the trajectory */
+        r->is_sweep = stat(res, &st) == 0 && S_ISREG(st.st_mode);
+        snprintf(r->traj_path, sizeof r->traj_path, "%s%s%s", path, sep,
+                 r->is_sweep ? "results.csv" : "trajectory.csv");
         snprintf(r->summary_path, sizeof r->summary_path, "%s%ssummary.json", path, sep);
     }
     s->n_runs++;
@@ -250,7 +259,7 @@ static int channel_needed(const rr_plot_set *s, int run, int ch, int *line) {
             int uses = 0;
             for (int k = 0; k < ps->n_runs; k++)
                 uses |= ps->run[k] == run;
-            if (!uses || ps->kind == RR_PANEL_CYCLES)
+            if (!uses || ps->kind == RR_PANEL_CYCLES || ps->kind >= RR_PANEL_SWEEP)
                 continue;
             int hit = ps->kind == RR_PANEL_XY && ps->x_ch == ch;
             for (int k = 0; k < ps->n_y; k++)
@@ -290,6 +299,12 @@ int rr_plot_set_load_runs(rr_plot_set *s, rr_diag *d) {
         }
         rr_diag sub;
         rr_diag_clear(&sub);
+        if (r->is_sweep) {
+            int rc = rr_plot_sweep_run_load(s, i, d);
+            if (rc != RR_OK)
+                return rc;
+            continue;
+        }
         int rc = rr_traj_read(r->traj_path, &r->traj, NULL, &sub);
         if (rc != RR_OK) {
             if (d)
@@ -524,7 +539,9 @@ size_t rr_plot_fig_scratch_len(const rr_plot_set *s, int k) {
         const rr_plot_panel_spec *ps = &fs->panel[p];
         for (int r = 0; r < ps->n_runs; r++) {
             const rr_plot_run *run = &s->run[ps->run[r]];
-            if (ps->kind == RR_PANEL_CYCLES)
+            if (ps->kind >= RR_PANEL_SWEEP)
+                n += rr_plot_sweep_panel_len(&run->table, ps);
+            else if (ps->kind == RR_PANEL_CYCLES)
                 n += 2 * RR_MAX_CYCLES;
             else
                 n += 2 * (size_t)run->traj.nrows * (size_t)ps->n_y;
@@ -659,6 +676,12 @@ int rr_plot_fig_build(const rr_plot_set *s, int k, rr_plot_figure *f, double *sc
         p->xmax = ps->xlim[1];
         char unit[32];
         const char *pref = "";
+        if (ps->kind >= RR_PANEL_SWEEP) {
+            int rc = rr_plot_sweep_panel(s, ps, p, &f->field_store[pi], scratch, &used, d);
+            if (rc != RR_OK)
+                return rc;
+            continue;
+        }
         if (ps->kind == RR_PANEL_CYCLES) {
             int st = (int)ps->stat;
             const char *u = rr_plot_stat_unit(st);

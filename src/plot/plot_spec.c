@@ -257,7 +257,23 @@ static int parse_panel(ctx *c, const rr_plot_set *s, struct fy_node *map, rr_plo
     p->line = line_of(map);
     if (fy_node_get_type(map) != FYNT_MAPPING)
         return fail(c, map, "panels", "a mapping {y: ..., runs: [...]}", type_name(map));
-    int have_y = 0, have_cycles = 0, have_runs = 0, have_x = 0, rc;
+    int have_y = 0, have_cycles = 0, have_runs = 0, have_x = 0, have_map = 0, have_by = 0, rc;
+    /* a panel of sweep runs names results.csv columns, not channels: look at its runs first */
+    int sweep = 0;
+    {
+        struct fy_node *rn = fy_node_mapping_lookup_by_string(map, "runs", (size_t)-1);
+        if (rn && fy_node_get_type(rn) == FYNT_SEQUENCE) {
+            int k = fy_node_sequence_item_count(rn);
+            sweep = k > 0;
+            for (int i = 0; i < k; i++) {
+                struct fy_node *it = fy_node_sequence_get_by_index(rn, i);
+                const char *id =
+                    it && fy_node_get_type(it) == FYNT_SCALAR ? fy_node_get_scalar0(it) : NULL;
+                int r = id ? find_run(s, id) : -1;
+                sweep = sweep && r >= 0 && s->run[r].is_sweep;
+            }
+        }
+    }
     struct fy_node_pair *pr;
     FOR_PAIRS(map, pr, it) {
         char k[64];
@@ -268,7 +284,31 @@ static int parse_panel(ctx *c, const rr_plot_set *s, struct fy_node *map, rr_plo
         snprintf(full, sizeof full, "panels.%s", k);
         if (!v)
             return fail(c, fy_node_pair_key(pr), full, "a value", "nothing");
-        if (!strcmp(k, "y")) {
+        if (sweep &&
+            (!strcmp(k, "y") || !strcmp(k, "x") || !strcmp(k, "by") || !strcmp(k, "map"))) {
+            /* results.csv columns, checked against the table when it is read */
+            if (!strcmp(k, "y") && fy_node_get_type(v) == FYNT_SEQUENCE) {
+                int m = fy_node_sequence_item_count(v);
+                if (m < 1 || m > RR_PLOT_MAX_YCH)
+                    return fail(c, v, full, "1 to 4 columns", "another count");
+                for (int i = 0; i < m && !rc; i++)
+                    rc = get_str(c, fy_node_sequence_get_by_index(v, i), full, p->col_y[i],
+                                 sizeof p->col_y[i]);
+                p->n_y = m;
+            } else {
+                char *dst = !strcmp(k, "y")    ? p->col_y[0]
+                            : !strcmp(k, "x")  ? p->col_x
+                            : !strcmp(k, "by") ? p->col_by
+                                               : p->col_map;
+                rc = get_str(c, v, full, dst, sizeof p->col_x);
+                if (!strcmp(k, "y"))
+                    p->n_y = 1;
+            }
+            have_y |= !strcmp(k, "y");
+            have_x |= !strcmp(k, "x");
+            have_by |= !strcmp(k, "by");
+            have_map |= !strcmp(k, "map");
+        } else if (!strcmp(k, "y")) {
             have_y = 1;
             if (fy_node_get_type(v) == FYNT_SEQUENCE) {
                 int m = fy_node_sequence_item_count(v);
@@ -305,11 +345,29 @@ static int parse_panel(ctx *c, const rr_plot_set *s, struct fy_node *map, rr_plo
         } else if (!strcmp(k, "weight")) {
             rc = get_num(c, v, full, 0.1, 10, &p->weight);
         } else {
-            rc = unknown(c, pr, full, "y, x, cycles, runs, ylabel, unit, ylim, xlim or weight");
+            rc = unknown(c, pr, full,
+                         sweep ? "y, x, by, map, runs, ylabel, ylim, xlim or weight (a sweep "
+                                 "panel)"
+                               : "y, x, cycles, runs, ylabel, unit, ylim, xlim or weight");
         }
         if (rc)
             return rc;
     }
+    if (sweep) {
+        /* {x: COLUMN, y: COLUMN(S), by: COLUMN} or {map: COLUMN, x: COLUMN, y: COLUMN} */
+        if (!have_x || !have_y)
+            return fail(c, map, have_x ? "panels.y" : "panels.x",
+                        "results.csv columns x and y (a sweep panel)", "none");
+        if (have_map && (have_by || p->n_y != 1))
+            return fail(c, map, "panels.map", "map with one x and one y column, no by",
+                        have_by ? "by" : "several y");
+        p->kind = have_map ? RR_PANEL_SWEEP_MAP : RR_PANEL_SWEEP;
+        return RR_OK;
+    }
+    if (have_by || have_map)
+        return fail(c, map, have_by ? "panels.by" : "panels.map",
+                    "by and map only in panels of sweep runs (runs that are sweep directories)",
+                    "a run that is not a sweep");
     if (have_y == have_cycles)
         return fail(c, map, "panels", "exactly one of y (channels) or cycles (a statistic)",
                     have_y ? "both" : "neither");

@@ -628,3 +628,282 @@ done:
         *st = local;
     return rc;
 }
+
+/* ---------------------------------------------------------------- sweep runs in figure sets */
+/* sorted distinct finite values of column c into out (nullable); returns the count */
+static int distinct(const rr_table *t, int c, double *out) {
+    double *v = malloc(((size_t)t->nrows + 1) * sizeof *v);
+    if (!v)
+        return 0;
+    int n = 0;
+    for (int r = 0; r < t->nrows; r++) {
+        double x = rr_table_num(t, r, c);
+        if (isfinite(x))
+            v[n++] = x;
+    }
+    qsort(v, (size_t)n, sizeof *v, cmp_double);
+    int u = 0;
+    for (int k = 0; k < n; k++)
+        if (u == 0 || v[k] != v[u - 1])
+            v[u++] = v[k];
+    if (out)
+        memcpy(out, v, (size_t)u * sizeof *v);
+    free(v);
+    return u;
+}
+
+int rr_plot_sweep_run_load(rr_plot_set *s, int i, rr_diag *d) {
+    rr_plot_run *r = &s->run[i];
+    const char *spec = s->path[0] ? s->path : "figures";
+    char key[96];
+    snprintf(key, sizeof key, "runs.%s", r->id);
+    rr_diag sub;
+    rr_diag_clear(&sub);
+    int rc = rr_table_read(r->traj_path, &r->table, &sub);
+    if (rc != RR_OK) {
+        if (d)
+            *d = sub;
+        return rc;
+    }
+    r->loaded = 1;
+    if (r->table.nrows == 0 || rr_table_find(&r->table, "status") < 0) {
+        rr_diag_set(d, spec, r->line, key, "a sweep's results table with cases", r->traj_path,
+                    NULL);
+        return RR_EPARSE;
+    }
+    /* every column a panel of this run names is in the table */
+    for (int f = 0; f < s->n_figs; f++)
+        for (int p = 0; p < s->fig[f].n_panels; p++) {
+            const rr_plot_panel_spec *ps = &s->fig[f].panel[p];
+            int uses = 0;
+            for (int k = 0; k < ps->n_runs; k++)
+                uses |= ps->run[k] == i;
+            if (!uses || ps->kind < RR_PANEL_SWEEP)
+                continue;
+            const char *names[4 + RR_PLOT_MAX_YCH] = {ps->col_x, ps->col_by, ps->col_map};
+            const char *keys[4 + RR_PLOT_MAX_YCH] = {"panels.x", "panels.by", "panels.map"};
+            int n = 3;
+            for (int k = 0; k < ps->n_y; k++) {
+                names[n] = ps->col_y[k];
+                keys[n++] = "panels.y";
+            }
+            for (int k = 0; k < n; k++)
+                if (names[k][0] && rr_table_find(&r->table, names[k]) < 0) {
+                    char exp[200];
+                    snprintf(exp, sizeof exp, "a column of %.150s", r->traj_path);
+                    rr_diag_set(d, spec, ps->line, keys[k], exp, names[k], "run %s", r->id);
+                    return RR_ENOTFOUND;
+                }
+        }
+    return RR_OK;
+}
+
+size_t rr_plot_sweep_panel_len(const rr_table *t, const rr_plot_panel_spec *ps) {
+    if (ps->kind == RR_PANEL_SWEEP_MAP) {
+        size_t nx = (size_t)distinct(t, rr_table_find(t, ps->col_x), NULL),
+               ny = (size_t)distinct(t, rr_table_find(t, ps->col_y[0]), NULL);
+        return nx + ny + nx * ny + 2 * (size_t)t->nrows + 8;
+    }
+    return 2 * (size_t)t->nrows * (size_t)ps->n_y + 8;
+}
+
+/* rows sorted by x, then by worst (lowest min RCF), then index */
+typedef struct row_key {
+    double x, rcf;
+    int row;
+} row_key;
+
+static int cmp_row(const void *a, const void *b) {
+    const row_key *p = a, *q = b;
+    if (p->x != q->x)
+        return p->x < q->x ? -1 : 1;
+    if (p->rcf != q->rcf)
+        return p->rcf < q->rcf ? -1 : 1;
+    return p->row - q->row;
+}
+
+int rr_plot_sweep_panel(const rr_plot_set *s, const rr_plot_panel_spec *ps, rr_plot_panel *p,
+                        rr_plot_field *fz, double *scratch, size_t *used, rr_diag *d) {
+    const int angles = rr_plot_set_angles(s);
+    const rr_plot_run *run0 = &s->run[ps->run[0]];
+    const rr_table *t0 = &run0->table;
+    char xl[256], yl[256];
+    double fx = col_label(ps->col_x, angles, xl, sizeof xl);
+    double fy = col_label(ps->col_y[0], angles, yl, sizeof yl);
+    snprintf(p->xlabel, sizeof p->xlabel, "%.180s", xl);
+    snprintf(p->ylabel, sizeof p->ylabel, "%.120s", ps->ylabel[0] ? ps->ylabel : yl);
+    if (ps->kind == RR_PANEL_SWEEP_MAP) {
+        const int cx = rr_table_find(t0, ps->col_x), cy = rr_table_find(t0, ps->col_y[0]),
+                  cz = rr_table_find(t0, ps->col_map), cr = rr_table_find(t0, "min_rcf"),
+                  cs = rr_table_find(t0, "status");
+        double *gx = scratch + *used;
+        int nx = distinct(t0, cx, gx);
+        double *gy = gx + nx;
+        int ny = distinct(t0, cy, gy);
+        double *z = gy + ny, *mx = z + (size_t)nx * (size_t)ny, *my = mx + t0->nrows;
+        *used += (size_t)nx + (size_t)ny + (size_t)nx * (size_t)ny + 2 * (size_t)t0->nrows;
+        if (nx < 2 || ny < 2) {
+            rr_diag_set(d, s->path, ps->line, "panels.map", "x and y columns with 2 values or more",
+                        nx < 2 ? ps->col_x : ps->col_y[0], "run %s", run0->id);
+            return RR_EINVAL;
+        }
+        /* each cell: the worst case (lowest min RCF) with those x and y */
+        double *best = malloc((size_t)nx * (size_t)ny * sizeof *best);
+        int *who = malloc((size_t)nx * (size_t)ny * sizeof *who);
+        if (!best || !who) {
+            free(best);
+            free(who);
+            return RR_ENOMEM;
+        }
+        int nm = 0;
+        const int csp = rr_table_find(t0, "t_spinout_s");
+        for (int k = 0; k < nx * ny; k++) {
+            z[k] = best[k] = NAN;
+            who[k] = -1;
+        }
+        for (int r = 0; r < t0->nrows; r++) {
+            double x = rr_table_num(t0, r, cx), y = rr_table_num(t0, r, cy);
+            int i = 0, j = 0;
+            while (i < nx && gx[i] != x)
+                i++;
+            while (j < ny && gy[j] != y)
+                j++;
+            if (i == nx || j == ny)
+                continue;
+            double rc = cr >= 0 ? rr_table_num(t0, r, cr) : NAN;
+            if (isnan(rc))
+                rc = INFINITY;
+            if (isnan(best[j * nx + i]) || rc < best[j * nx + i]) {
+                best[j * nx + i] = rc;
+                z[j * nx + i] = rr_table_num(t0, r, cz);
+                who[j * nx + i] = r;
+            }
+        }
+        /* the cells whose case (the worst of the cell) spun out */
+        for (int k = 0; k < nx * ny; k++) {
+            int r = who[k];
+            if (r >= 0 && (!strcmp(rr_table_text(t0, r, cs), "spun_out") ||
+                           (csp >= 0 && isfinite(rr_table_num(t0, r, csp))))) {
+                mx[nm] = gx[k % nx];
+                my[nm++] = gy[k / nx];
+            }
+        }
+        free(best);
+        free(who);
+        char zl[256];
+        double fzv = col_label(ps->col_map, angles, zl, sizeof zl);
+        for (int i = 0; i < nx; i++)
+            gx[i] *= fx;
+        for (int j = 0; j < ny; j++)
+            gy[j] *= fy;
+        for (int k = 0; k < nx * ny; k++)
+            z[k] *= fzv;
+        for (int k = 0; k < nm; k++) {
+            mx[k] *= fx;
+            my[k] *= fy;
+        }
+        memset(fz, 0, sizeof *fz);
+        fz->x = gx;
+        fz->y = gy;
+        fz->z = z;
+        fz->nx = nx;
+        fz->ny = ny;
+        fz->zmin = fz->zmax = NAN;
+        const int rcf = strstr(ps->col_map, "rcf") != NULL;
+        fz->level = rcf ? 0 : NAN;
+        fz->diverging = rcf;
+        if (rcf)
+            snprintf(fz->level_label, sizeof fz->level_label, "RCF = 0");
+        snprintf(fz->zlabel, sizeof fz->zlabel, "%.120s", zl);
+        p->field = fz;
+        p->grid = 0;
+        if (isnan(p->xmin))
+            p->xmin = gx[0];
+        if (isnan(p->xmax))
+            p->xmax = gx[nx - 1];
+        if (isnan(p->ymin))
+            p->ymin = gy[0];
+        if (isnan(p->ymax))
+            p->ymax = gy[ny - 1];
+        if (nm > 0) {
+            rr_plot_panel_add(p, mx, my, nm, "spun out");
+            rr_plot_series *se = &p->series[p->n_series - 1];
+            se->markers = 2;
+            se->marker_shape = 5;
+            se->color = 0;
+            se->width_pt = 1.4;
+        }
+        return RR_OK;
+    }
+    /* lines: per run and y column, one line per value of by (or one), points sorted by x, the
+     * worst case where several cases share an x */
+    for (int ri = 0; ri < ps->n_runs; ri++) {
+        const rr_plot_run *run = &s->run[ps->run[ri]];
+        const rr_table *t = &run->table;
+        const int cx = rr_table_find(t, ps->col_x),
+                  cb = ps->col_by[0] ? rr_table_find(t, ps->col_by) : -1,
+                  cr = rr_table_find(t, "min_rcf");
+        double byv[MAX_GROUPS + 1];
+        int nb = cb >= 0 ? distinct(t, cb, NULL) : 1;
+        if (nb > MAX_GROUPS || nb < 1) {
+            rr_diag_set(d, s->path, ps->line, "panels.by", "a column with 1 to 7 numeric values",
+                        ps->col_by, "run %s", run->id);
+            return RR_EINVAL;
+        }
+        if (cb >= 0)
+            distinct(t, cb, byv);
+        row_key *rk = malloc(((size_t)t->nrows + 1) * sizeof *rk);
+        if (!rk)
+            return RR_ENOMEM;
+        for (int yi = 0; yi < ps->n_y; yi++) {
+            const int cy = rr_table_find(t, ps->col_y[yi]);
+            char u[256];
+            double fyy = col_label(ps->col_y[yi], angles, u, sizeof u);
+            for (int g = 0; g < nb; g++) {
+                int m = 0;
+                for (int r = 0; r < t->nrows; r++) {
+                    if (cb >= 0 && rr_table_num(t, r, cb) != byv[g])
+                        continue;
+                    double x = rr_table_num(t, r, cx), rc = cr >= 0 ? rr_table_num(t, r, cr) : NAN;
+                    if (!isfinite(x))
+                        continue;
+                    rk[m++] = (row_key){x, isnan(rc) ? INFINITY : rc, r};
+                }
+                qsort(rk, (size_t)m, sizeof *rk, cmp_row);
+                double *xs = scratch + *used, *ys = xs + m;
+                int n = 0;
+                for (int k = 0; k < m; k++) {
+                    if (n > 0 && rk[k].x * fx == xs[n - 1])
+                        continue; /* the same x: the worst case came first */
+                    xs[n] = rk[k].x * fx;
+                    ys[n++] = rr_table_num(t, rk[k].row, cy) * fyy;
+                }
+                memmove(ys - (m - n), ys, (size_t)n * sizeof *ys); /* keep x then y packed */
+                ys -= m - n;
+                *used += 2 * (size_t)n;
+                char lab[128], num[40] = "";
+                if (cb >= 0) {
+                    char bl[128], bu[32];
+                    col_label_parts(ps->col_by, angles, bl, sizeof bl, bu, sizeof bu);
+                    rr_format_double(num, sizeof num, byv[g]);
+                    snprintf(lab, sizeof lab, "%.30s%s%.30s%s%.30s = %.20s%s%.10s",
+                             ps->n_runs > 1 ? run->label : "", ps->n_runs > 1 ? ", " : "",
+                             ps->n_y > 1 ? u : "", ps->n_y > 1 ? ", " : "", bl, num,
+                             bu[0] ? " " : "", bu);
+                } else {
+                    snprintf(lab, sizeof lab, "%.60s%s%.60s", run->label, ps->n_y > 1 ? ", " : "",
+                             ps->n_y > 1 ? u : "");
+                }
+                if (rr_plot_panel_add(p, xs, ys, n, lab) != RR_OK) {
+                    free(rk);
+                    rr_diag_set(d, s->path, ps->line, "panels", "at most 8 series per panel", NULL,
+                                NULL);
+                    return RR_ERANGE;
+                }
+                p->series[p->n_series - 1].markers = 1;
+            }
+        }
+        free(rk);
+    }
+    return RR_OK;
+}
