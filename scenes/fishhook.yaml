@@ -26,6 +26,6 @@ simulation:
   output_dt_s: 0.005
 render:
   camera: chase
-  inset_camera: side
+  inset_camera: auto
   size: 1280x720
   fps: 30

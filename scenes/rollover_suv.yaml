@@ -43,4 +43,4 @@ simulation:
   output_dt_s: 0.005
 render:
   camera: chase
-  inset_camera: side
+  inset_camera: auto

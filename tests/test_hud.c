@@ -3,6 +3,7 @@
  * the chart cursor at t, lift labels only for lifted visible wheels, banners, untouched pixels
  * outside the widgets, exact alpha blending, identical bytes twice, NAN inputs, bad arguments. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -88,7 +89,7 @@ static const uint8_t *px(const rr_image *img, int x, int y) {
     return img->rgba + (size_t)y * (size_t)img->stride + (size_t)x * 4;
 }
 
-enum { C_GREEN, C_AMBER, C_RED, C_YELLOW, C_CYAN, C_MAGENTA, C_NCLASS };
+enum { C_GREEN, C_AMBER, C_RED, C_YELLOW, C_CYAN, C_MAGENTA, C_GHOST, C_WHITE, C_NCLASS };
 
 static int is_class(const uint8_t *p, int c) {
     int r = p[0], g = p[1], b = p[2];
@@ -103,6 +104,10 @@ static int is_class(const uint8_t *p, int c) {
         return r > 200 && g > 170 && b < 120;
     case C_CYAN:
         return b > 180 && g > 130 && r < 140;
+    case C_GHOST: /* the ghost's yellow (240, 227, 66), not the amber zone (250, 173, 31) */
+        return r > 200 && g > 200 && b < 120;
+    case C_WHITE:
+        return r > 215 && g > 215 && b > 215;
     default:
         return r > 110 && b > 130 && g < 90;
     }
@@ -218,32 +223,32 @@ static void test_ghost(void) {
     base_input(&in);
     RR_CHECK(fx_draw(&f, &in) == RR_OK);
     RR_CHECK(rr_hud_box(f.hud, &in, RR_HUD_BOX_GAUGE, box) == RR_OK);
-    off = count_class(&f.frame, box, C_CYAN);
+    off = count_class(&f.frame, box, C_GHOST);
     in.has_ghost = 1;
     in.ghost_rcf = 6.0;
     in.ghost_label = "baseline";
     RR_CHECK(fx_draw(&f, &in) == RR_OK);
     RR_CHECK(rr_hud_box(f.hud, &in, RR_HUD_BOX_GAUGE, box) == RR_OK);
-    on = count_class(&f.frame, box, C_CYAN);
-    RR_CHECK_MSG(off == 0 && on > 40, "ghost-blue pixels in the gauge: %d without, %d with", off,
+    on = count_class(&f.frame, box, C_GHOST);
+    RR_CHECK_MSG(off == 0 && on > 40, "ghost-yellow pixels in the gauge: %d without, %d with", off,
                  on);
 done:
     fx_close(&f);
 }
 
-/* the column of the plot box with most cursor-yellow pixels */
+/* the column of the plot box with most cursor-white pixels */
 static int cursor_column(const rr_image *img, const int box[4]) {
     int best = -1, nbest = 0;
     for (int x = box[0]; x < box[0] + box[2]; x++) {
         int n = 0;
         for (int y = box[1]; y < box[1] + box[3]; y++)
-            n += is_class(px(img, x, y), C_YELLOW);
+            n += is_class(px(img, x, y), C_WHITE);
         if (n > nbest) {
             nbest = n;
             best = x;
         }
     }
-    return nbest > box[3] / 2 ? best : -1;
+    return nbest > box[3] / 3 ? best : -1; /* the current points cover part of it */
 }
 
 static void cursor_at(int w, int h) {
@@ -318,6 +323,62 @@ static void test_shared_scales(void) {
     rr_image_free(&ia);
     rr_image_free(&ib);
     fx_close(&f);
+}
+
+/* ---------------------------------------------------------------- run colours */
+static double lin(double c) { return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4); }
+
+/* CIELAB (D65) of a linear RGB colour */
+static void lab(const double l[3], double out[3]) {
+    double X = 0.4124 * l[0] + 0.3576 * l[1] + 0.1805 * l[2];
+    double Y = 0.2126 * l[0] + 0.7152 * l[1] + 0.0722 * l[2];
+    double Z = 0.0193 * l[0] + 0.1192 * l[1] + 0.9505 * l[2];
+    double v[3] = {X / 0.95047, Y, Z / 1.08883};
+    for (int k = 0; k < 3; k++)
+        v[k] = v[k] > 216.0 / 24389.0 ? cbrt(v[k]) : (24389.0 / 27.0 * v[k] + 16.0) / 116.0;
+    out[0] = 116.0 * v[1] - 16.0;
+    out[1] = 500.0 * (v[0] - v[1]);
+    out[2] = 200.0 * (v[1] - v[2]);
+}
+
+/* The ghost's colour against the body paint: CIE76 distance for normal vision and under the
+ * three dichromacies (Machado, Oliveira & Fernandes 2009, severity 1, in linear RGB). 2.3 is a
+ * just-noticeable difference; the two runs' colours must stay 40 apart under every one. */
+static void test_run_colours(void) {
+    static const double M[4][9] = {
+        {1, 0, 0, 0, 1, 0, 0, 0, 1},
+        {0.152286, 1.052583, -0.204868, 0.114503, 0.786281, 0.099216, -0.003882, -0.048116,
+         1.051998},
+        {0.367322, 0.860646, -0.227968, 0.280085, 0.672501, 0.047413, -0.011820, 0.042940,
+         0.968881},
+        {1.255528, -0.076749, -0.178779, -0.078411, 0.930809, 0.147602, 0.004733, 0.691367,
+         0.303900},
+    };
+    static const char *const name[4] = {"normal", "protanopia", "deuteranopia", "tritanopia"};
+    double run[2][3];
+    rr_run_rgb(0, run[0]);
+    rr_run_rgb(1, run[1]);
+    /* the main run's colour is the renderer's default paint, linear (0.05, 0.20, 0.62) */
+    RR_CHECK_NEAR(lin(run[0][0]), 0.05, 1e-3, 0);
+    RR_CHECK_NEAR(lin(run[0][1]), 0.20, 1e-3, 0);
+    RR_CHECK_NEAR(lin(run[0][2]), 0.62, 1e-3, 0);
+    for (int v = 0; v < 4; v++) {
+        double L[2][3];
+        for (int k = 0; k < 2; k++) {
+            double l[3] = {lin(run[k][0]), lin(run[k][1]), lin(run[k][2])}, m[3];
+            for (int i = 0; i < 3; i++) {
+                m[i] = M[v][3 * i] * l[0] + M[v][3 * i + 1] * l[1] + M[v][3 * i + 2] * l[2];
+                m[i] = m[i] < 0 ? 0 : m[i] > 1 ? 1 : m[i];
+            }
+            lab(m, L[k]);
+        }
+        double de = sqrt((L[0][0] - L[1][0]) * (L[0][0] - L[1][0]) +
+                         (L[0][1] - L[1][1]) * (L[0][1] - L[1][1]) +
+                         (L[0][2] - L[1][2]) * (L[0][2] - L[1][2]));
+        fprintf(stderr, "  body paint vs ghost, %s: dE76 %.1f (L* %.0f vs %.0f)\n", name[v], de,
+                L[0][0], L[1][0]);
+        RR_CHECK_MSG(de >= 40.0, "%s: dE %.1f", name[v], de);
+    }
 }
 
 static void test_chart_cursor(void) {
@@ -653,6 +714,7 @@ int main(void) {
     RR_RUN(test_gauge_zone_pixels);
     RR_RUN(test_rollover_text);
     RR_RUN(test_ghost);
+    RR_RUN(test_run_colours);
     RR_RUN(test_chart_cursor);
     RR_RUN(test_shared_scales);
     RR_RUN(test_lift_labels);

@@ -332,7 +332,7 @@ static void test_documented_defaults(void) {
     /* enum and bool defaults */
     RR_CHECK(sc.model.opts.kind == RR_MODEL_9DOF && sc.maneuver.kind == RR_MAN_FISHHOOK);
     RR_CHECK(sc.model.opts.aligning_moment == 1 && sc.render.shadows == 1);
-    RR_CHECK(!strcmp(sc.render.camera, "chase") && !strcmp(sc.render.inset_camera, "side"));
+    RR_CHECK(!strcmp(sc.render.camera, "chase") && !strcmp(sc.render.inset_camera, "auto"));
     RR_CHECK(sc.render.width == 1280 && sc.render.height == 720 && sc.render.angles_deg == 1);
     RR_CHECK(!strcmp(sc.name, "minimal") && sc.vehicle_path[0] == '\0');
     rr_scene_free(&sc);

@@ -122,7 +122,7 @@ static void test_grid_order(void) {
     RR_CHECK(json_object_get_int(v) == 2);
     for (int i = 0; i < 3; i++) {
         char want[64];
-        snprintf(want, sizeof want, "paper/fishhook_%s (9dof)", cases[i]);
+        snprintf(want, sizeof want, "paper/fishhook_%s", cases[i]); /* short: the scene */
         RR_CHECK_MSG(!strcmp(run_label(js, i), want), "label %d: %s", i, run_label(js, i));
     }
     RR_CHECK(!strcmp(run_label(jr, 0), "C") && !strcmp(run_label(jr, 2), "A"));

@@ -1,10 +1,10 @@
 /* test_video_ghost.c - the ghost vehicle (rr_render_set_ghost) seen from straight above with a
  * fixed camera: its pixels lie where its pose puts it (footprint centroid at the projection of
  * its body centre, 1.2 m to the left of the main vehicle), it is translucent (between the picture
- * without it and the opaque ghost, per channel), where it overlaps the main vehicle the pixel is
- * the blend of the two at ghost_alpha (of the sRGB-encoded values the renderer's target holds),
- * and pixels it does not cover keep their exact
- * bytes. Two renderers live in one process here (as in grids): each draws into its own context. */
+ * without it and the opaque ghost, per channel), where it overlaps the main vehicle the main
+ * vehicle stays solid (no pixel of it changes), it is yellow over the ground, and pixels it does
+ * not cover keep their exact bytes. Two renderers live in one process here (as in grids): each
+ * draws into its own context. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -102,7 +102,8 @@ static void test_ghost(void) {
     fprintf(stderr,
             "  ghost footprint %ld px, centroid (%.1f, %.1f), pose projects to (%.1f, %.1f)\n", n,
             sx / n, sy / n, gp[0], gp[1]);
-    RR_CHECK_NEAR(sx / n, gp[0], 3.0, 0);
+    /* the main vehicle hides the ghost's strip under it: the centroid moves a few pixels away */
+    RR_CHECK_NEAR(sx / n, gp[0], 8.0, 0);
     RR_CHECK_NEAR(sy / n, gp[1], 3.0, 0);
     /* the main vehicle projects elsewhere: the footprint is not the main vehicle's */
     double mc[3] = {fm->body[12] + xoff, fm->body[13], 0.6}, mp[2];
@@ -111,33 +112,34 @@ static void test_ghost(void) {
     /* translucent: every changed pixel lies between the picture without it and the opaque one */
     RR_CHECK_MSG(not_between == 0, "%ld channel values outside [a, c]", not_between);
 
-    /* where both vehicles are (0.6 m left of the main one's centre line, inside both bodies):
-     * the blend of the main vehicle and the opaque ghost at ghost_alpha */
+    /* where both vehicles are (0.6 m left of the main one's centre line, inside both bodies, at
+     * the same height): the main vehicle stays solid, the ghost is behind or inside it */
     double pm[3] = {fm->body[12] + xoff, 0.6, 0.9}, pp[2];
     rr_render_project(r, pm, pp);
     int ox = (int)lround(pp[0]), oy = (int)lround(pp[1]);
-    const uint8_t *qa = px(&a, ox, oy), *qb = px(&b, ox, oy), *qc = px(&c, ox, oy);
-    for (int k = 0; k < 3; k++) {
-        double want = o.ghost_alpha * qc[k] + (1 - o.ghost_alpha) * qa[k];
-        RR_CHECK_MSG(fabs(qb[k] - want) <= 2.0, "overlap channel %d: a %d b %d c %d", k, qa[k],
-                     qb[k], qc[k]);
-    }
-    RR_CHECK(memcmp(qa, qb, 3) != 0 && memcmp(qc, qb, 3) != 0);
+    const uint8_t *qa = px(&a, ox, oy), *qb = px(&b, ox, oy);
+    RR_CHECK_MSG(memcmp(qa, qb, 3) == 0, "overlap: main %d %d %d, with the ghost %d %d %d", qa[0],
+                 qa[1], qa[2], qb[0], qb[1], qb[2]);
     n_over_main = 0;
+    long n_main = 0;
     for (int y = 0; y < H; y++)
         for (int x = 0; x < W; x++) {
             const uint8_t *pa = px(&a, x, y), *pb = px(&b, x, y);
-            /* the main car is blue; over it the changed pixels are the overlap */
+            /* the main car is blue: it stays solid, but for the low side faces along its left
+             * edge, which the ghost's roof (as high as its own) does lie in front of */
+            n_main += pa[2] > pa[0] + 40;
             if (pa[2] > pa[0] + 40 && memcmp(pa, pb, 3) != 0)
                 n_over_main++;
         }
-    RR_CHECK_MSG(n_over_main > 100, "%ld pixels blend with the main vehicle", n_over_main);
-    /* the ghost is the HUD's cyan: bluer and greener than red where it covers the ground */
+    RR_CHECK_MSG(n_main > 1000 && n_over_main < n_main / 10,
+                 "%ld of the main vehicle's %ld pixels changed", n_over_main, n_main);
+    /* the ghost is rr_run_rgb(1)'s yellow: redder and greener than blue where it covers the
+     * ground */
     double pgd[3] = {fg->body[12] + xoff, OFFSET + 0.6, 0.9}, pg[2];
     rr_render_project(r, pgd, pg);
     const uint8_t *qg = px(&b, (int)lround(pg[0]), (int)lround(pg[1]));
     const uint8_t *qg0 = px(&a, (int)lround(pg[0]), (int)lround(pg[1]));
-    RR_CHECK_MSG(qg[2] > qg0[2] + 20 && qg[2] > qg[0] + 40,
+    RR_CHECK_MSG(qg[0] > qg0[0] + 20 && qg[1] > qg0[1] + 20 && qg[0] > qg[2] + 40,
                  "ghost over ground %d %d %d (was %d %d %d)", qg[0], qg[1], qg[2], qg0[0], qg0[1],
                  qg0[2]);
     /* right of the main vehicle nothing changes, byte for byte */

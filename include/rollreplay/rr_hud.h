@@ -54,10 +54,19 @@ typedef struct rr_hud_input {
      * from this run's own history */
     double scale_phi_max, scale_rcf_lo, scale_rcf_hi;
     const char *unavailable; /* nullable: "channels not in the trajectory: ..." */
-    /* optional second run (ghost vehicle): its RCF needle and a legend */
+    /* optional second run (ghost vehicle), drawn in rr_run_rgb(1): its own column in the values
+     * panel (headed by the two legend labels), its RCF needle, state and spin-out in the gauge,
+     * its traces in the strip chart, a banner from its spin-out on */
     int has_ghost;
     double ghost_rcf;
     const char *main_label, *ghost_label; /* nullable */
+    double ghost_speed_mps, ghost_swa_rad, ghost_ay_mps2, ghost_phi_rad, ghost_r_radps,
+        ghost_beta_rad;
+    int ghost_state; /* rr_roll_state, -1: from ghost_rcf alone */
+    int ghost_spun_out;
+    double ghost_t_spinout; /* NAN if none */
+    int ghost_n_hist;
+    const double *ghost_hist_t, *ghost_hist_rcf, *ghost_hist_phi; /* nullable */
     /* optional inset rectangle to frame (pixels, top-left origin; w = 0 for none) */
     int inset_x, inset_y, inset_w, inset_h;
     const char *inset_label; /* nullable */
@@ -67,6 +76,11 @@ typedef struct rr_hud_input {
  * NULL, wheel_px to NAN, state and worst_state to -1 and angles_deg to 1: fill in what you have,
  * then draw. */
 void rr_hud_input_init(rr_hud_input *in);
+
+/* Frames narrower than this get the compact layout: the panel shows time, roll and lateral
+ * acceleration only, the gauge is a bar, the type is larger for the frame (its smallest text at
+ * least 8 px high), and the replay leaves out the inset view. */
+#define RR_HUD_COMPACT_WIDTH 800
 
 /* Creates an overlay renderer for w x h frames (fonts "DejaVu Sans" and "DejaVu Sans Mono"
  * resolved through fontconfig). Returns RR_OK, RR_ENOMEM, RR_EINVAL (w or h < 16), or
@@ -80,6 +94,24 @@ int rr_hud_create(rr_hud **out, int w, int h, rr_diag *d);
 int rr_hud_draw(rr_hud *hud, const rr_hud_input *in, rr_image *frame);
 /* Frees everything. Nullable: hud. */
 void rr_hud_destroy(rr_hud *hud);
+/* 1 when hud uses the compact layout (w < RR_HUD_COMPACT_WIDTH). */
+int rr_hud_compact(const rr_hud *hud);
+
+/* One text as the overlay draws it: the string, its font size (em, pixels) and its ink box. */
+typedef struct rr_hud_text {
+    char str[96];
+    double size_px;
+    double x, y, w, h; /* ink box, pixels, top-left origin */
+} rr_hud_text;
+/* Lays out and draws the overlay for in (static layer included) into the handle's own surface,
+ * listing every text drawn in out (up to max). Returns the number of texts drawn (which may
+ * exceed max) or -1 on bad arguments. The next rr_hud_draw redraws its static layer. */
+int rr_hud_texts(rr_hud *hud, const rr_hud_input *in, rr_hud_text *out, int max);
+/* Wheel i's lift label plate (the text; the ring sits on the wheel) as it is drawn for in: fills
+ * box {x, y, w, h} and returns 1, or returns 0 when wheel i shows no label. The plate goes above
+ * the wheel on the side away from the frame's centre, else on the first other side (above-inner,
+ * below-outer, below-inner) where it clears the panel, the gauge, the chart and the inset. */
+int rr_hud_lift_box(const rr_hud *hud, const rr_hud_input *in, int i, int box[4]);
 
 /* Colour zone of the RCF gauge: 0 safe, 1 marginal, 2 below zero (the paper's criterion). The
  * rule is rr_rcf_zone's (rr_rules.h); a NAN rcf_static leaves out the marginal zone. Returns -1

@@ -91,9 +91,14 @@ typedef struct rr_render_opts {
     rr_camera_kind camera; /* main view (default chase) */
     int inset;             /* 1: draw an inset view (default 1) */
     rr_camera_kind inset_camera; /* default side */
-    int inset_box[4]; /* x, y, w, h in pixels, top-left origin; w = 0: below the top-right
-                       * corner's gauge area (about 30 % of the frame) */
-    int draw_path;    /* the path driven so far on the road (default 1) */
+    int inset_box[4];   /* x, y, w, h in pixels, top-left origin; w = 0: below the top-right
+                         * corner's gauge area (about 30 % of the frame) */
+    int view_box[2][4]; /* x, y, w, h in pixels, top-left origin: free areas (clear of the HUD
+                         * and the inset). The main camera keeps the vehicle inside the one of
+                         * the two that holds it largest at the trajectory's start, shifting the
+                         * view and shrinking it where the vehicle would not fit; w = 0: unused
+                         * (both unused: the whole frame, as the camera sees it; the default) */
+    int draw_path;      /* the path driven so far on the road (default 1) */
     const rr_camera *fixed_camera; /* nullable: a camera of the caller's for the main view,
                                     * read at every frame (tests, scripted shots) */
     const char *body_mesh; /* mesh files; NULL = the default assets (rr_render_find_asset) */
@@ -103,7 +108,7 @@ typedef struct rr_render_opts {
                            * wheel takes the axes and units; body_length above wins if > 0) */
     int wheels;           /* 0: draw no wheels (a body mesh with its own), default 1 */
     double ghost_alpha;   /* opacity of the ghost vehicle (rr_render_set_ghost), default 0.45 */
-    float ghost_color[3]; /* its tint, linear RGB (default: the HUD's ghost cyan) */
+    float ghost_color[3]; /* its tint, linear RGB (default: rr_run_rgb(1), the ghost yellow) */
     rr_render_backend backend; /* GL context backend (default RR_BACKEND_OSMESA) */
 } rr_render_opts;
 
@@ -145,13 +150,18 @@ const rr_render_info *rr_renderer_info(const rr_renderer *r);
 int rr_render_frame(rr_renderer *r, const rr_frame *f, rr_image *img, rr_render_timing *tm);
 /* A second vehicle for the frames that follow (another run at the same time: a "ghost"), drawn
  * over the scene, translucent (ghost_alpha) and tinted (ghost_color), after a depth-only pass so
- * each pixel blends once with what lies under it. The frame is copied; NULL removes the ghost.
+ * each pixel blends once with what lies under it; where the main vehicle is in front of it (or
+ * coincides with it) the main vehicle stays solid. The frame is copied; NULL removes the ghost.
  * The ghost uses this renderer's meshes and casts no shadow. */
 void rr_render_set_ghost(rr_renderer *r, const rr_frame *ghost);
 
 /* Projects a world point through the main camera of the last rendered frame into pixels (top-left
  * origin). Returns 1 if it lies in front of the camera, else 0. */
 int rr_render_project(const rr_renderer *r, const double world[3], double px[2]);
+/* Projects a world point through the main camera as it is placed and framed for frame f (no
+ * drawing needed). Returns 1 if it lies in front of the camera, else 0. */
+int rr_render_project_at(const rr_renderer *r, const rr_frame *f, const double world[3],
+                         double px[2]);
 /* The inset rectangle in pixels (top-left origin); w = 0 when there is none. */
 void rr_render_inset_rect(const rr_renderer *r, int *x, int *y, int *w, int *h);
 

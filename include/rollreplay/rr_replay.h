@@ -83,7 +83,8 @@ typedef struct rr_replay_opts {
     double slowmo;                  /* each trajectory second takes slowmo video seconds (1) */
     rr_camera_kind camera;          /* main view (chase) */
     int inset;                      /* 1: an inset view (default 1) ... */
-    rr_camera_kind inset_camera;    /* ... from this camera (side) */
+    rr_camera_kind inset_camera;    /* ... from this camera (RR_REPLAY_INSET_AUTO: chosen from
+                                     * the main camera, rr_replay_inset_camera_for) */
     int msaa;                       /* 0, 2 or 4 samples (4) */
     int shadows;                    /* sun shadow map (1) */
     int backend;                    /* GL context: rr_render_backend (RR_BACKEND_OSMESA) */
@@ -131,6 +132,12 @@ typedef struct rr_replay_opts {
 } rr_replay_opts;
 
 void rr_replay_opts_default(rr_replay_opts *o);
+/* rr_replay_opts.inset_camera: the inset's camera follows the main one */
+#define RR_REPLAY_INSET_AUTO ((rr_camera_kind)-1)
+/* The inset camera that shows what main does not: chase under a side main view, else side. */
+rr_camera_kind rr_replay_inset_camera_for(rr_camera_kind main);
+/* o's inset camera, RR_REPLAY_INSET_AUTO resolved for o's main camera. */
+rr_camera_kind rr_replay_inset_camera(const rr_replay_opts *o);
 
 /* Bytes a render of w x h frames with msaa samples is estimated to take (the renderer's colour,
  * depth and multisample buffers, the writer's two images, the GL driver's fixed part): measured

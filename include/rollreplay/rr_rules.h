@@ -44,6 +44,11 @@ const char *rr_roll_state_name(int state);
 const char *rr_roll_state_word(int state);
 const char *rr_roll_state_words(int state);
 void rr_roll_state_rgb(int state, double rgb[3]);
+/* The colours that tell two runs apart, sRGB 0..1, for every output (3-D view, HUD, strip chart,
+ * legends): run 0 the main run (the default body paint as it appears), run 1 a ghost run
+ * (Okabe-Ito yellow: far from the blue paint in lightness and hue for normal vision and for
+ * protanopia, deuteranopia and tritanopia alike; test_hud checks the CIELAB distances). */
+void rr_run_rgb(int run, double rgb[3]);
 /* Parses a state name; returns -1 if unknown. */
 int rr_roll_state_find(const char *name);
 

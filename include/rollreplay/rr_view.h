@@ -111,6 +111,10 @@ int rr_view_init(rr_view *v, const rr_traj *tr, rr_diag *d);
 /* Frees what rr_view_init allocated. Nullable: v. */
 void rr_view_free(rr_view *v);
 
+/* The model as every picture names it: "9-DOF" for "9dof", "3-DOF" for "3dof", any other name
+ * as it is, NULL for NULL or "". */
+const char *rr_view_model_label(const char *model);
+
 /* Fills f with the trajectory interpolated at time t (clamped to the span). No allocation. */
 void rr_view_frame(const rr_view *v, double t, rr_frame *f);
 

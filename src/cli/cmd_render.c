@@ -49,7 +49,8 @@ static void usage_options(FILE *f) {
             "  --time a:b          trajectory time span to render, s (default: all)\n"
             "  --slowmo F          slow motion: each trajectory second takes F video seconds\n"
             "  --camera C          main view: chase (default), side, top, trackside, orbit\n"
-            "  --inset C|none      inset view (default side)\n"
+            "  --inset C|none      inset view (default auto: chase under --camera side, else\n"
+            "                      side; none below 800 px wide)\n"
             "  --png-level N       zlib level 0..9 (default 1, unfiltered: fast, larger files)\n"
             "  --msaa 0|2|4        multisampling (default 4)\n"
             "  --no-shadows        no sun shadow map\n"
@@ -215,12 +216,17 @@ static int parse_args(int argc, char **argv, int is_run, render_args *a) {
             a->given |= RR_REPLAY_GIVEN_CAMERA;
         } else if (!strcmp(o, "--inset")) {
             NEED_VALUE();
-            if (!strcmp(v, "none"))
+            if (!strcmp(v, "none")) {
                 ro->inset = 0;
-            else if (rr_camera_parse(v, &ro->inset_camera))
-                return rr_cli_bad_value(NULL, o, v, "chase, side, top, trackside, orbit or none");
-            else
+            } else if (!strcmp(v, "auto")) {
                 ro->inset = 1;
+                ro->inset_camera = RR_REPLAY_INSET_AUTO;
+            } else if (rr_camera_parse(v, &ro->inset_camera)) {
+                return rr_cli_bad_value(NULL, o, v,
+                                        "auto, chase, side, top, trackside, orbit or none");
+            } else {
+                ro->inset = 1;
+            }
             a->given |= RR_REPLAY_GIVEN_INSET;
         } else if (!strcmp(o, "--png-level")) {
             NEED_VALUE();

@@ -89,3 +89,10 @@ rr_roll_state rr_roll_state_eval(double rcf, double rcf_static, const int *lifte
     int z = rr_rcf_zone(rcf, rcf_static);
     return z == 2 ? RR_RS_RCF_BELOW_ZERO : z == 1 ? RR_RS_MARGINAL : RR_RS_SAFE;
 }
+
+void rr_run_rgb(int run, double rgb[3]) {
+    /* run 0: the default body paint, linear (0.05, 0.20, 0.62) (render_mesh_prep.c), encoded;
+     * run 1: Okabe-Ito yellow (240, 228, 66) */
+    static const double c[2][3] = {{0.2478, 0.4845, 0.8095}, {0.94, 0.89, 0.26}};
+    memcpy(rgb, c[run == 1], 3 * sizeof(double));
+}

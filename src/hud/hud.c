@@ -25,18 +25,25 @@ void rr_hud_input_init(rr_hud_input *in) {
     in->t_worst = NAN;
     in->state = in->worst_state = -1;
     in->ghost_rcf = NAN;
+    in->ghost_speed_mps = in->ghost_swa_rad = in->ghost_ay_mps2 = NAN;
+    in->ghost_phi_rad = in->ghost_r_radps = in->ghost_beta_rad = NAN;
+    in->ghost_state = -1;
+    in->ghost_t_spinout = NAN;
 }
 
 int rr_hud_rcf_zone(double rcf, double rcf_static) {
     return rr_rcf_zone(rcf, isfinite(rcf_static) ? rcf_static : -INFINITY);
 }
 
-/* h / 720, but never below HUD_MIN_SCALE, and small enough that the tallest gauge or panel
- * still clears the strip chart and the panel clears the gauge */
+/* h / 720 (compact: h / 360), but never below HUD_MIN_SCALE (HUD_COMPACT_MIN_SCALE), and small
+ * enough that the tallest gauge or panel still clears the strip chart and the panel clears the
+ * gauge */
 static double fit_scale(rr_hud *hud) {
     rr_hud_input worst;
     hud_layout L;
     double need_h, need_w, m = hud->st->margin;
+    double want = hud->compact ? fmax(hud->h / HUD_COMPACT_REF_HEIGHT, HUD_COMPACT_MIN_SCALE)
+                               : fmax(hud->h / HUD_REF_HEIGHT, HUD_MIN_SCALE);
     rr_hud_input_init(&worst);
     worst.has_ghost = 1;
     worst.unavailable = "-";
@@ -45,8 +52,21 @@ static double fit_scale(rr_hud *hud) {
     hud_layout_compute(hud, &worst, &L);
     need_h = fmax(L.gauge.y + L.gauge.h, L.panel.y + L.panel.h) + m + L.chart.h + m;
     need_w = L.panel.w + L.gauge.w + 3.0 * m;
-    return fmin(fmax(hud->h / HUD_REF_HEIGHT, HUD_MIN_SCALE),
-                fmin(hud->h / need_h, hud->w / need_w));
+    if (hud->compact) {
+        /* the chart's height follows the frame more than the scale: shrink the scale until the
+         * tallest panel or gauge clears it */
+        double sc = fmin(want, hud->w / need_w);
+        for (int k = 0; k < 8; k++) {
+            hud->s = sc;
+            hud_layout_compute(hud, &worst, &L);
+            double top = fmax(L.gauge.y + L.gauge.h, L.panel.y + L.panel.h) + m * sc;
+            if (top <= L.chart.y)
+                break;
+            sc *= 0.95;
+        }
+        return sc;
+    }
+    return fmin(want, fmin(hud->h / need_h, hud->w / need_w));
 }
 
 int rr_hud_create(rr_hud **out, int w, int h, rr_diag *d) {
@@ -66,7 +86,13 @@ int rr_hud_create(rr_hud **out, int w, int h, rr_diag *d) {
         return RR_ENOMEM;
     hud->w = w;
     hud->h = h;
-    hud->st = &hud_style_default;
+    hud->compact = w < RR_HUD_COMPACT_WIDTH;
+    hud->st = hud->compact ? &hud_style_compact : &hud_style_default;
+    for (int k = 0; k < 2; k++) {
+        double c[3];
+        rr_run_rgb(k, c);
+        hud->run[k] = (hud_rgba){c[0], c[1], c[2], 1.0};
+    }
     hud->s = fit_scale(hud);
     hud->tiles_x = (w + HUD_TILE - 1) / HUD_TILE;
     hud->tiles_y = (h + HUD_TILE - 1) / HUD_TILE;
@@ -134,15 +160,55 @@ static void clip_to(cairo_t *cr, hud_box b) {
     cairo_clip(cr);
 }
 
+int rr_hud_compact(const rr_hud *hud) { return hud && hud->compact; }
+
+static int draw_overlay(rr_hud *hud, const rr_hud_input *in);
+
 int rr_hud_draw(rr_hud *hud, const rr_hud_input *in, rr_image *frame) {
+    int rc;
+    if (!hud || !in || !frame || !frame->rgba || frame->w != hud->w || frame->h != hud->h ||
+        frame->stride < 4 * frame->w)
+        return RR_EINVAL;
+    if ((rc = draw_overlay(hud, in)) != RR_OK)
+        return rc;
+    hud_tiles_composite(hud, frame);
+    return RR_OK;
+}
+
+int rr_hud_texts(rr_hud *hud, const rr_hud_input *in, rr_hud_text *out, int max) {
+    hud_rec rec = {out, 0, out ? (max > 0 ? max : 0) : 0};
+    if (!hud || !in)
+        return -1;
+    hud->rec = &rec;
+    hud->static_valid = 0;
+    int rc = draw_overlay(hud, in);
+    hud->rec = NULL;
+    hud->static_valid = 0;
+    return rc == RR_OK ? rec.n : -1;
+}
+
+int rr_hud_lift_box(const rr_hud *hud, const rr_hud_input *in, int i, int box[4]) {
+    hud_layout L;
+    hud_box all, b;
+    if (!hud || !in || !box || i < 0 || i > 3)
+        return 0;
+    hud_layout_compute(hud, in, &L);
+    if (!hud_lift_label(NULL, hud, &L, in, i, &all, &b))
+        return 0;
+    box[0] = (int)floor(b.x);
+    box[1] = (int)floor(b.y);
+    box[2] = (int)ceil(b.x + b.w) - box[0];
+    box[3] = (int)ceil(b.y + b.h) - box[1];
+    return 1;
+}
+
+/* lays out and draws the overlay into hud->surf, marking the tiles it touches */
+static int draw_overlay(rr_hud *hud, const rr_hud_input *in) {
     hud_layout L;
     hud_box b;
     cairo_t *cr;
     int rc;
 
-    if (!hud || !in || !frame || !frame->rgba || frame->w != hud->w || frame->h != hud->h ||
-        frame->stride < 4 * frame->w)
-        return RR_EINVAL;
     hud_layout_compute(hud, in, &L);
     rc = refresh_static(hud, in, &L);
     if (rc != RR_OK)
@@ -154,7 +220,7 @@ int rr_hud_draw(rr_hud *hud, const rr_hud_input *in, rr_image *frame) {
     hud_tiles_mark(hud, L.gauge);
     hud_tiles_mark(hud, L.chart);
     for (int i = 0; i < 4; i++)
-        if (hud_lift_label(NULL, hud, &L, in, i, &b))
+        if (hud_lift_label(NULL, hud, &L, in, i, &b, NULL))
             hud_tiles_mark(hud, b);
     for (int k = 0; k < HUD_N_BANNERS; k++)
         if (hud_banner(NULL, hud, &L, in, k, &b))
@@ -183,9 +249,9 @@ int rr_hud_draw(rr_hud *hud, const rr_hud_input *in, rr_image *frame) {
         hud_inset(cr, hud, &L, in, &b);
     }
     for (int i = 0; i < 4; i++)
-        if (hud_lift_label(NULL, hud, &L, in, i, &b)) {
+        if (hud_lift_label(NULL, hud, &L, in, i, &b, NULL)) {
             clip_to(cr, b);
-            hud_lift_label(cr, hud, &L, in, i, &b);
+            hud_lift_label(cr, hud, &L, in, i, &b, NULL);
         }
     for (int k = 0; k < HUD_N_BANNERS; k++)
         if (hud_banner(NULL, hud, &L, in, k, &b)) {
@@ -195,7 +261,6 @@ int rr_hud_draw(rr_hud *hud, const rr_hud_input *in, rr_image *frame) {
     cairo_restore(cr);
     if (cairo_status(cr) != CAIRO_STATUS_SUCCESS)
         return RR_ENOMEM;
-    hud_tiles_composite(hud, frame);
     return RR_OK;
 }
 

@@ -153,6 +153,23 @@ void hud_text(cairo_t *cr, const rr_hud *hud, int ts, double x, double y, int al
         x -= align > 0 ? e.x_advance : 0.5 * e.x_advance;
     }
     /* whole-pixel origins keep hinted glyphs sharp */
+    if (hud->rec) {
+        hud_rec *r = hud->rec;
+        if (r->n < r->max) {
+            cairo_text_extents_t e;
+            cairo_matrix_t fm;
+            rr_hud_text *t = &r->out[r->n];
+            cairo_text_extents(cr, str, &e);
+            cairo_scaled_font_get_font_matrix(hud->font[ts], &fm);
+            snprintf(t->str, sizeof t->str, "%s", str);
+            t->size_px = fm.yy;
+            t->x = floor(x + 0.5) + e.x_bearing;
+            t->y = floor(y + 0.5) + e.y_bearing;
+            t->w = e.width;
+            t->h = e.height;
+        }
+        r->n++;
+    }
     cairo_move_to(cr, floor(x + 0.5), floor(y + 0.5));
     hud_set_rgba(cr, c);
     cairo_show_text(cr, str);

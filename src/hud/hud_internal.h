@@ -15,8 +15,13 @@
 #include "rollreplay/rr_rules.h"
 
 #define HUD_TILE 32          /* compositing granularity, pixels */
-#define HUD_MIN_SCALE 0.45   /* smallest layout scale (320x180 uses this) */
-#define HUD_REF_HEIGHT 720.0 /* frame height the style's lengths are given for */
+#define HUD_MIN_SCALE 0.45   /* smallest layout scale of the full layout */
+#define HUD_REF_HEIGHT 720.0 /* frame height the full style's lengths are given for */
+/* the compact layout (frames narrower than RR_HUD_COMPACT_WIDTH): lengths given for 360 px high
+ * frames, scale h / 360 but never below HUD_COMPACT_MIN_SCALE, so that its smallest text (10 px
+ * at 360 px) stays at least 8 px high on 320x180 thumbnails and grid tiles */
+#define HUD_COMPACT_REF_HEIGHT 360.0
+#define HUD_COMPACT_MIN_SCALE 0.8
 
 typedef struct hud_rgba {
     double r, g, b, a;
@@ -57,14 +62,14 @@ typedef struct hud_text_style {
 typedef struct hud_style {
     hud_rgba panel_bg, panel_edge, text, text_dim, text_dark, separator;
     hud_rgba safe, marginal, danger, unknown;
-    hud_rgba dial_track, tick, needle, needle_edge, ghost, min_mark;
+    hud_rgba dial_track, tick, needle, needle_edge, min_mark;
     hud_rgba plot_bg, grid, zero_line, band_danger, band_marginal;
     hud_rgba rcf_curve, phi_curve, cursor, future_veil, spin_shade, tip_shade;
     hud_rgba lift, lift_text, banner_lift, banner_spin, banner_text, inset_edge, inset_shadow;
     hud_text_style text_style[TXT_COUNT];
     double margin, radius, pad;
-    /* values panel */
-    double panel_w, title_h, subtitle_h, row_h, note_h, value_col, unit_gap;
+    /* values panel (ghost_col: the ghost's value column, added with a ghost) */
+    double panel_w, title_h, subtitle_h, sep_h, row_h, note_h, value_col, unit_gap, ghost_col;
     /* gauge */
     double gauge_w, gauge_head_h, dial_r, dial_band, dial_sweep_deg, needle_w, zone_h, line_h,
         rollover_h;
@@ -75,14 +80,25 @@ typedef struct hud_style {
 } hud_style;
 
 extern const hud_style hud_style_default;
+extern const hud_style hud_style_compact;
 
 /* One frame's layout, pixels. Also the ranges the static layer was drawn with. */
 typedef struct hud_layout {
     double s;
+    int compact; /* the compact layout: fewer rows, a bar instead of the dial, no inset */
+    int n_rows;  /* value rows in the panel */
+    int axis;    /* time-axis labels under the chart */
     hud_box panel, gauge, zone, rollover_row, chart, plot_rcf, plot_phi;
+    hud_box bar; /* compact: the RCF bar (zones, needle) */
     double gauge_cx, gauge_cy, gauge_r;
     int n_notes;
 } hud_layout;
+
+/* the texts drawn while a recorder is attached (rr_hud_texts) */
+typedef struct hud_rec {
+    rr_hud_text *out;
+    int n, max;
+} hud_rec;
 
 /* Ranges derived from the run (rcf_static, history): fixed while the static layer is valid. */
 typedef struct hud_ranges {
@@ -106,7 +122,10 @@ struct rr_hud {
     int tiles_x, tiles_y;
     uint64_t static_key;
     int static_valid;
+    int compact;     /* w < RR_HUD_COMPACT_WIDTH */
+    hud_rgba run[2]; /* the main run's and the ghost's colours (rr_run_rgb) */
     hud_ranges rg;
+    hud_rec *rec; /* nullable: texts are recorded */
 };
 
 /* hud_fonts.c */
@@ -133,12 +152,13 @@ void hud_draw_static(cairo_t *cr, const rr_hud *hud, const hud_layout *L, const 
 void hud_draw_panel(cairo_t *cr, const rr_hud *hud, const hud_layout *L, const rr_hud_input *in);
 void hud_draw_gauge(cairo_t *cr, const rr_hud *hud, const hud_layout *L, const rr_hud_input *in);
 void hud_draw_chart(cairo_t *cr, const rr_hud *hud, const hud_layout *L, const rr_hud_input *in);
-/* Wheel-lift label of wheel i: fills box (pixels) and, when cr is not NULL, draws it.
- * Returns 0 when wheel i shows no label. */
+/* Wheel-lift label of wheel i: fills box (pixels: plate, leader and ring) and, nullable, plate
+ * (the plate alone) and, when cr is not NULL, draws it. Returns 0 when wheel i shows no label. */
 int hud_lift_label(cairo_t *cr, const rr_hud *hud, const hud_layout *L, const rr_hud_input *in,
-                   int i, hud_box *box);
-/* Banner k (0 two-wheel lift, 1 spin-out, 2 roll-plane continuation): as hud_lift_label. */
-#define HUD_N_BANNERS 3
+                   int i, hud_box *box, hud_box *plate);
+/* Banner k (0 two-wheel lift, 1 spin-out, 2 roll-plane continuation, 3 the ghost's spin-out):
+ * as hud_lift_label. */
+#define HUD_N_BANNERS 4
 int hud_banner(cairo_t *cr, const rr_hud *hud, const hud_layout *L, const rr_hud_input *in, int k,
                hud_box *box);
 /* Inset frame: as hud_lift_label. */

@@ -45,8 +45,8 @@ static const rr_kenum e_dir[] = {{"left", 1}, {"right", -1}, {NULL, 0}};
 static const rr_kenum e_int[] = {{"rk4", RR_INT_RK4}, {"dopri5", RR_INT_DOPRI5}, {NULL, 0}};
 static const rr_kenum e_cam[] = {{"chase", 0},     {"side", 0},  {"top", 0},
                                  {"trackside", 0}, {"orbit", 0}, {NULL, 0}};
-static const rr_kenum e_inset[] = {{"chase", 0}, {"side", 0}, {"top", 0}, {"trackside", 0},
-                                   {"orbit", 0}, {"none", 0}, {NULL, 0}};
+static const rr_kenum e_inset[] = {{"auto", 0},      {"chase", 0}, {"side", 0}, {"top", 0},
+                                   {"trackside", 0}, {"orbit", 0}, {"none", 0}, {NULL, 0}};
 static const rr_kenum e_msaa[] = {{"0", 0}, {"2", 2}, {"4", 4}, {NULL, 0}};
 static const rr_kenum e_angles[] = {{"deg", 1}, {"rad", 0}, {NULL, 0}};
 static const rr_kenum e_place[] = {{"fit", 0}, {"own", 1}, {NULL, 0}};
@@ -196,7 +196,9 @@ static const rr_scene_key keys[] = {
     {"render.camera", RR_KT_STRENUM, OFF(render.camera), SZ(render.camera), 0, ANY, e_cam, "",
      "chase", "Main camera."},
     {"render.inset_camera", RR_KT_STRENUM, OFF(render.inset_camera), SZ(render.inset_camera), 0,
-     ANY, e_inset, "", "side", "Picture-in-picture camera, or none."},
+     ANY, e_inset, "", "auto",
+     "Picture-in-picture camera (auto: chase under a side main view, else side), or none. Frames "
+     "narrower than 800 px have none."},
     {"render.size", RR_KT_SIZE, 0, 0, 0, ANY, NULL, "pixels", "1280x720",
      "Frame size WIDTHxHEIGHT, both even and >= 16, at most 8192."},
     {"render.fps", RR_KT_NUM, OFF(render.fps), 0, 1, RR_KR_GT | RR_KR_LE, 0, 1000, NULL, "1/s",
@@ -1208,7 +1210,7 @@ static void defaults(rr_scene *sc) {
     rr_maneuver_default(&sc->maneuver, RR_MAN_FISHHOOK);
     rr_sim_opts_default(&sc->sim);
     snprintf(sc->render.camera, sizeof sc->render.camera, "chase");
-    snprintf(sc->render.inset_camera, sizeof sc->render.inset_camera, "side");
+    snprintf(sc->render.inset_camera, sizeof sc->render.inset_camera, "auto");
     sc->render.width = 1280;
     sc->render.height = 720;
     sc->render.fps = 30;

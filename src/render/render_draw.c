@@ -60,10 +60,14 @@ struct rr_renderer {
     double main_vp[16];
     int inset_x, inset_y, inset_w, inset_h; /* top-left origin */
     double sun_dir[3];
-    double mesh_radius; /* vehicle bounding radius for the shadow fit */
-    rr_frame ghost;     /* second run's vehicle (rr_render_set_ghost) */
+    double mesh_radius;            /* vehicle bounding radius for the shadow fit */
+    double body_lo[3], body_hi[3]; /* placed body's box, vehicle axes at rest */
+    int vbox[4];                   /* the free area chosen from o.view_box (w = 0: none) */
+    rr_frame ghost;                /* second run's vehicle (rr_render_set_ghost) */
     int has_ghost;
 };
+
+static void choose_view_box(rr_renderer *r, const rr_frame *f);
 
 void rr_render_opts_default(rr_render_opts *o) {
     memset(o, 0, sizeof *o);
@@ -79,9 +83,14 @@ void rr_render_opts_default(rr_render_opts *o) {
     rr_mesh_opts_default(&o->mesh);
     o->wheels = 1;
     o->ghost_alpha = 0.45;
-    o->ghost_color[0] = 0.073f; /* the HUD's ghost cyan, sRGB (0.30, 0.78, 1.00), in linear */
-    o->ghost_color[1] = 0.571f;
-    o->ghost_color[2] = 1.000f;
+    {
+        /* the ghost run's colour (rr_run_rgb, sRGB), in linear */
+        double g[3];
+        rr_run_rgb(1, g);
+        for (int k = 0; k < 3; k++)
+            o->ghost_color[k] =
+                (float)(g[k] <= 0.04045 ? g[k] / 12.92 : pow((g[k] + 0.055) / 1.055, 2.4));
+    }
 }
 
 static void to_float(const double *m, float *out, int n) {
@@ -522,6 +531,8 @@ int rr_renderer_create(rr_renderer **out, const rr_render_opts *o, const rr_view
         ey = fmax(ey, wy);
         ex = fmax(ex, 0.5 * (r->vv.a + r->vv.b) + r->vv.tyre_radius);
         r->mesh_radius = sqrt(ex * ex + ey * ey + ez * ez) + 0.25;
+        memcpy(r->body_lo, body.lo, sizeof r->body_lo);
+        memcpy(r->body_hi, body.hi, sizeof r->body_hi);
     }
 
     if ((st = rr_glctx_create(&r->ctx, r->o.backend, &r->info, d)))
@@ -555,6 +566,17 @@ int rr_renderer_create(rr_renderer **out, const rr_render_opts *o, const rr_view
     if (!r->staging) {
         st = RR_ENOMEM;
         goto fail;
+    }
+    {
+        /* the free area for the vehicle, chosen at the trajectory's start */
+        rr_frame *f0 = malloc(sizeof *f0);
+        if (!f0) {
+            st = RR_ENOMEM;
+            goto fail;
+        }
+        rr_view_frame(view, view->t0, f0);
+        choose_view_box(r, f0);
+        free(f0);
     }
     double az = SUN_AZIMUTH_DEG * RR_DEG, el = SUN_ELEVATION_DEG * RR_DEG;
     r->sun_dir[0] = cos(el) * cos(az);
@@ -733,9 +755,10 @@ void rr_render_set_ghost(rr_renderer *r, const rr_frame *ghost) {
         r->ghost = *ghost;
 }
 
-/* the ghost vehicle: x-ray, over everything drawn so far, translucent. A depth-only pass first
- * keeps its nearest surface per pixel, so each pixel blends exactly once with what is under it
- * (the main vehicle where they overlap), in the target's sRGB-encoded values. */
+/* the ghost vehicle, translucent, depth-tested against the scene: where the main vehicle is in
+ * front of it (or coincides with it: the ghost is pushed back by a polygon offset) the main
+ * vehicle stays solid. A depth-only pass first keeps the ghost's nearest surface per pixel, so
+ * each pixel blends exactly once with what lies behind it, in the target's sRGB-encoded values. */
 static void draw_ghost(rr_renderer *r, const double vp[16], const double eye[3]) {
     const rr_frame *g = &r->ghost;
     const prog_loc *l = &r->loc[RR_PROG_LIT];
@@ -743,9 +766,10 @@ static void draw_ghost(rr_renderer *r, const double vp[16], const double eye[3])
     common_uniforms(r, l, vp, eye);
     glUniform3f(l->tint, r->o.ghost_color[0], r->o.ghost_color[1], r->o.ghost_color[2]);
     glUniform1f(l->tint_amount, 1.0f);
-    glUniform3f(l->emissive, 0.02f, 0.10f, 0.16f); /* a faint glow: readable in shade too */
+    glUniform3f(l->emissive, 0.12f, 0.10f, 0.01f); /* a faint glow: readable in shade too */
     glUniform1f(l->gloss, 0.5f);
-    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 8.0f);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     for (int pass = 0; pass < 2; pass++) {
@@ -771,16 +795,21 @@ static void draw_ghost(rr_renderer *r, const double vp[16], const double eye[3])
         }
     }
     glDisable(GL_BLEND);
+    glDisable(GL_POLYGON_OFFSET_FILL);
     glDepthMask(GL_TRUE);
     glDepthFunc(GL_LESS);
 }
 
 /* one view (main or inset) into the bound framebuffer's current viewport */
 static void draw_view(rr_renderer *r, const rr_frame *f, const rr_camera *cam, double aspect,
-                      double vp_out[16]) {
-    double v[16], p[16], vp[16];
+                      const double adj[16], double vp_out[16]) {
+    double v[16], p0[16], p[16], vp[16];
     rr_mat4_look_at(v, cam->eye, cam->target, cam->up);
-    rr_mat4_perspective(p, cam->fovy, aspect, 0.25, 800.0);
+    rr_mat4_perspective(p0, cam->fovy, aspect, 0.25, 800.0);
+    if (adj)
+        rr_mat4_mul(p, adj, p0);
+    else
+        memcpy(p, p0, sizeof p);
     rr_mat4_mul(vp, p, v);
     if (vp_out)
         memcpy(vp_out, vp, sizeof vp);
@@ -856,12 +885,23 @@ static void draw_view(rr_renderer *r, const rr_frame *f, const rr_camera *cam, d
         memcpy(rot, v, sizeof rot);
         rot[12] = rot[13] = rot[14] = 0.0;
         /* inverse of a perspective * rotation: R^T * P^-1 */
-        double pinv[16] = {0};
-        pinv[0] = 1.0 / p[0];
-        pinv[5] = 1.0 / p[5];
-        pinv[11] = 1.0 / p[14];
-        pinv[14] = -1.0;
-        pinv[15] = p[10] / p[14];
+        double pinv[16] = {0}, pi0[16] = {0};
+        pi0[0] = 1.0 / p0[0];
+        pi0[5] = 1.0 / p0[5];
+        pi0[11] = 1.0 / p0[14];
+        pi0[14] = -1.0;
+        pi0[15] = p0[10] / p0[14];
+        if (adj) {
+            /* (A P)^-1 = P^-1 A^-1; A scales x, y by k and adds (tx, ty) w */
+            double ai[16];
+            rr_mat4_identity(ai);
+            ai[0] = ai[5] = 1.0 / adj[0];
+            ai[12] = -adj[12] / adj[0];
+            ai[13] = -adj[13] / adj[5];
+            rr_mat4_mul(pinv, pi0, ai);
+        } else {
+            memcpy(pinv, pi0, sizeof pinv);
+        }
         double rt[16];
         rr_mat4_identity(rt);
         for (int a = 0; a < 3; a++)
@@ -883,6 +923,94 @@ static void draw_view(rr_renderer *r, const rr_frame *f, const rr_camera *cam, d
     }
     if (r->has_ghost)
         draw_ghost(r, vp, cam->eye);
+}
+
+/* The main camera for frame f and the clip-space adjustment that frames the vehicle into
+ * o.view_box: the vehicle's box (body box corners, wheels as boxes of the tyre radius, a margin
+ * for the lift labels) projected, then scaled about the centre by k <= 1 only where it would not
+ * fit, and shifted so its centre lies at the free area's centre. Identity without a view box,
+ * with a fixed camera or when part of the vehicle is behind the camera. */
+static double frame_into(const rr_renderer *r, const rr_frame *f, const rr_camera *cam,
+                         const int vb[4], double adj[16]);
+
+static void main_camera(const rr_renderer *r, const rr_frame *f, rr_camera *cam, double adj[16]) {
+    rr_mat4_identity(adj);
+    if (r->o.fixed_camera) {
+        *cam = *r->o.fixed_camera;
+        return;
+    }
+    rr_view_camera(r->view, f, r->o.camera, cam);
+    frame_into(r, f, cam, r->vbox, adj);
+}
+
+/* the one free area of the two in o.view_box that holds the vehicle largest at frame f */
+static void choose_view_box(rr_renderer *r, const rr_frame *f) {
+    double best = -1.0;
+    memset(r->vbox, 0, sizeof r->vbox);
+    if (r->o.fixed_camera)
+        return;
+    for (int k = 0; k < 2; k++) {
+        double adj[16];
+        rr_camera cam;
+        if (r->o.view_box[k][2] <= 0 || r->o.view_box[k][3] <= 0)
+            continue;
+        rr_view_camera(r->view, f, r->o.camera, &cam);
+        double z = frame_into(r, f, &cam, r->o.view_box[k], adj);
+        if (z > best + 1e-9) {
+            best = z;
+            memcpy(r->vbox, r->o.view_box[k], sizeof r->vbox);
+        }
+    }
+}
+
+/* fills adj for free area vb and returns its scale k (1 without reframing, 0 if vb is empty) */
+static double frame_into(const rr_renderer *r, const rr_frame *f, const rr_camera *cam,
+                         const int vb[4], double adj[16]) {
+    const int w = r->o.width, h = r->o.height;
+    rr_mat4_identity(adj);
+    if (vb[2] <= 0 || vb[3] <= 0)
+        return 0.0;
+    double v[16], p[16], vp[16];
+    rr_mat4_look_at(v, cam->eye, cam->target, cam->up);
+    rr_mat4_perspective(p, cam->fovy, (double)w / (double)h, 0.25, 800.0);
+    rr_mat4_mul(vp, p, v);
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    double pts[8 + 4 * 8][3];
+    int n = 0;
+    for (int c = 0; c < 8; c++) {
+        double b[3] = {c & 1 ? r->body_hi[0] : r->body_lo[0], c & 2 ? r->body_hi[1] : r->body_lo[1],
+                       c & 4 ? r->body_hi[2] : r->body_lo[2]};
+        rr_mat4_apply(f->body, b, pts[n++]);
+    }
+    const double R = r->vv.tyre_radius;
+    for (int i = 0; i < 4 * (r->o.wheels != 0); i++)
+        for (int c = 0; c < 8; c++) {
+            const double *q = f->wheel[i].centre;
+            pts[n][0] = q[0] + (c & 1 ? R : -R);
+            pts[n][1] = q[1] + (c & 2 ? R : -R);
+            pts[n][2] = q[2] + (c & 4 ? R : -R);
+            n++;
+        }
+    for (int k = 0; k < n; k++) {
+        double ndc[3] = {0.0, 0.0, 0.0};
+        if (!(rr_mat4_project(vp, pts[k], ndc) > 0.0) || !isfinite(ndc[0]) || !isfinite(ndc[1]))
+            return 1.0;
+        x0 = fmin(x0, ndc[0]);
+        x1 = fmax(x1, ndc[0]);
+        y0 = fmin(y0, ndc[1]);
+        y1 = fmax(y1, ndc[1]);
+    }
+    /* the free area in NDC, less a margin of 3 % of the frame's height (lift rings) */
+    const double mx = 2.0 * 0.03 * h / w, my = 2.0 * 0.03;
+    const double fx0 = 2.0 * vb[0] / w - 1.0 + mx, fx1 = 2.0 * (vb[0] + vb[2]) / w - 1.0 - mx;
+    const double fy0 = 1.0 - 2.0 * (vb[1] + vb[3]) / h + my, fy1 = 1.0 - 2.0 * vb[1] / h - my;
+    if (!(fx1 > fx0) || !(fy1 > fy0) || !(x1 > x0) || !(y1 > y0))
+        return 0.0;
+    double k = fmin(1.0, fmin((fx1 - fx0) / (x1 - x0), (fy1 - fy0) / (y1 - y0)));
+    adj[0] = adj[5] = k;
+    adj[12] = 0.5 * (fx0 + fx1) - k * 0.5 * (x0 + x1);
+    adj[13] = 0.5 * (fy0 + fy1) - k * 0.5 * (y0 + y1);
+    return k;
 }
 
 int rr_render_frame(rr_renderer *r, const rr_frame *f, rr_image *img, rr_render_timing *tm) {
@@ -917,11 +1045,9 @@ int rr_render_frame(rr_renderer *r, const rr_frame *f, rr_image *img, rr_render_
     glBindTexture(GL_TEXTURE_2D, r->tex_shadow);
 
     rr_camera cam;
-    if (r->o.fixed_camera)
-        cam = *r->o.fixed_camera;
-    else
-        rr_view_camera(r->view, f, r->o.camera, &cam);
-    draw_view(r, f, &cam, (double)w / (double)h, r->main_vp);
+    double adj[16];
+    main_camera(r, f, &cam, adj);
+    draw_view(r, f, &cam, (double)w / (double)h, adj, r->main_vp);
     if (r->o.inset && r->inset_w > 16) {
         int bx = r->inset_x, by = h - r->inset_y - r->inset_h, b = 2;
         glEnable(GL_SCISSOR_TEST);
@@ -934,7 +1060,7 @@ int rr_render_frame(rr_renderer *r, const rr_frame *f, rr_image *img, rr_render_
         glClear(GL_DEPTH_BUFFER_BIT);
         rr_camera icam;
         rr_view_camera(r->view, f, r->o.inset_camera, &icam);
-        draw_view(r, f, &icam, (double)r->inset_w / (double)r->inset_h, NULL);
+        draw_view(r, f, &icam, (double)r->inset_w / (double)r->inset_h, NULL, NULL);
         glDisable(GL_SCISSOR_TEST);
         glViewport(0, 0, w, h);
     }
@@ -970,6 +1096,21 @@ int rr_render_frame(rr_renderer *r, const rr_frame *f, rr_image *img, rr_render_
 int rr_render_project(const rr_renderer *r, const double world[3], double px[2]) {
     double ndc[3] = {0, 0, 0};
     double wc = rr_mat4_project(r->main_vp, world, ndc);
+    px[0] = (0.5 * ndc[0] + 0.5) * r->o.width;
+    px[1] = (0.5 - 0.5 * ndc[1]) * r->o.height;
+    return wc > 0.0;
+}
+
+int rr_render_project_at(const rr_renderer *r, const rr_frame *f, const double world[3],
+                         double px[2]) {
+    rr_camera cam;
+    double adj[16], v[16], p0[16], p[16], vp[16], ndc[3] = {0, 0, 0};
+    main_camera(r, f, &cam, adj);
+    rr_mat4_look_at(v, cam.eye, cam.target, cam.up);
+    rr_mat4_perspective(p0, cam.fovy, (double)r->o.width / (double)r->o.height, 0.25, 800.0);
+    rr_mat4_mul(p, adj, p0);
+    rr_mat4_mul(vp, p, v);
+    double wc = rr_mat4_project(vp, world, ndc);
     px[0] = (0.5 * ndc[0] + 0.5) * r->o.width;
     px[1] = (0.5 - 0.5 * ndc[1]) * r->o.height;
     return wc > 0.0;

@@ -15,11 +15,7 @@ void rr_render_hud_input(const rr_renderer *r, const rr_view *v, const rr_frame 
     memset(in, 0, sizeof *in);
 #endif
     in->scene_name = v->veh.scene[0] ? v->veh.scene : NULL;
-    const char *model = v->veh.model;
-    in->model_name = !strcmp(model, "9dof")   ? "9-DOF"
-                     : !strcmp(model, "3dof") ? "3-DOF"
-                     : model[0]               ? model
-                                              : NULL;
+    in->model_name = rr_view_model_label(v->veh.model);
     in->t = f->t;
     in->t_start = v->t0;
     in->t_end = v->t1;
@@ -43,7 +39,7 @@ void rr_render_hud_input(const rr_renderer *r, const rr_view *v, const rr_frame 
         in->lifted[i] = f->wheel[i].lifted;
         in->gap_m[i] = f->wheel[i].gap;
         double px[2];
-        int front = rr_render_project(r, f->wheel[i].centre, px);
+        int front = rr_render_project_at(r, f, f->wheel[i].centre, px);
         in->wheel_px[i][0] = px[0];
         in->wheel_px[i][1] = px[1];
         in->wheel_visible[i] = front && isfinite(px[0]) && isfinite(px[1]);

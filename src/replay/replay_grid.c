@@ -24,6 +24,7 @@
 /* ---------------------------------------------------------------- one run */
 typedef struct grid_run {
     char path[1100], sha[65], label[160];
+    int label_default; /* the label is the scene name, not the caller's */
     rr_traj tr;
     int have_tr;
     rr_view view;
@@ -60,11 +61,10 @@ static int load_run(grid_run *g, const char *arg, const char *label, const rr_re
     if (label)
         snprintf(g->label, sizeof g->label, "%s", label);
     else if (g->view.veh.scene[0])
-        snprintf(g->label, sizeof g->label, "%s%s%s%s", g->view.veh.scene,
-                 g->view.veh.model[0] ? " (" : "", g->view.veh.model,
-                 g->view.veh.model[0] ? ")" : "");
+        snprintf(g->label, sizeof g->label, "%s", g->view.veh.scene); /* short: the scene */
     else
         snprintf(g->label, sizeof g->label, "%s", arg);
+    g->label_default = !label && g->view.veh.scene[0];
     g->frame = malloc(sizeof *g->frame);
     if (!g->frame)
         return RR_ENOMEM;
@@ -158,6 +158,19 @@ int rr_replay_grid(const char *const *run_paths, const char *const *labels_in, i
             goto done;
         tiles[k] = runs[k].tile;
         labels[k] = runs[k].label;
+    }
+    /* default labels are the scene names; where two runs share one, the model tells them apart */
+    for (int k = 0; k < n; k++) {
+        int dup = 0;
+        for (int j = 0; j < n; j++)
+            dup |= j != k && runs[j].label_default && runs[k].label_default &&
+                   !strcmp(runs[j].view.veh.scene, runs[k].view.veh.scene);
+        const char *m = rr_view_model_label(runs[k].view.veh.model);
+        if (dup && m) {
+            char buf[sizeof runs[k].label];
+            snprintf(buf, sizeof buf, "%.120s %s", runs[k].view.veh.scene, m);
+            memcpy(runs[k].label, buf, sizeof buf);
+        }
     }
     {
         rr_render_opts ro;

@@ -14,7 +14,7 @@ void rr_replay_opts_default(rr_replay_opts *o) {
     o->slowmo = 1;
     o->camera = RR_CAM_CHASE;
     o->inset = 1;
-    o->inset_camera = RR_CAM_SIDE;
+    o->inset_camera = RR_REPLAY_INSET_AUTO;
     o->msaa = 4;
     o->shadows = 1;
     o->hud = 1;
@@ -47,6 +47,15 @@ int rr_replay_budget_check(const rr_replay_opts *o, int w, int h, long long coun
     return st;
 }
 
+rr_camera_kind rr_replay_inset_camera_for(rr_camera_kind main) {
+    return main == RR_CAM_SIDE ? RR_CAM_CHASE : RR_CAM_SIDE;
+}
+
+rr_camera_kind rr_replay_inset_camera(const rr_replay_opts *o) {
+    return o->inset_camera == RR_REPLAY_INSET_AUTO ? rr_replay_inset_camera_for(o->camera)
+                                                   : o->inset_camera;
+}
+
 int rr_replay_opts_apply_scene(rr_replay_opts *o, const rr_scene *sc, unsigned given, rr_diag *d) {
     RR_ASSERT(o && sc);
     if (!(given & RR_REPLAY_GIVEN_SIZE) && sc->render.width >= 16 && sc->render.height >= 16) {
@@ -65,6 +74,9 @@ int rr_replay_opts_apply_scene(rr_replay_opts *o, const rr_scene *sc, unsigned g
     if (!(given & RR_REPLAY_GIVEN_INSET)) {
         if (!sc->render.inset_camera[0] || !strcmp(sc->render.inset_camera, "none")) {
             o->inset = 0;
+        } else if (!strcmp(sc->render.inset_camera, "auto")) {
+            o->inset = 1;
+            o->inset_camera = RR_REPLAY_INSET_AUTO;
         } else if (rr_camera_parse(sc->render.inset_camera, &o->inset_camera)) {
             rr_diag_set(d, sc->path, 0, "render.inset_camera", "a camera name",
                         sc->render.inset_camera, NULL);

@@ -41,12 +41,13 @@ static void notice(const rr_replay_opts *o, const char *fmt, const char *a, cons
 /* legend text of a run: its model where the two runs' models differ, else its scene */
 static void run_label(const rr_view_vehicle *vv, const rr_view_vehicle *other, char *buf,
                       size_t n) {
+    /* the model as the HUD names it ("9-DOF") */
     if (vv->model[0] && strcmp(vv->model, other->model) != 0)
-        snprintf(buf, n, "%s", vv->model);
+        snprintf(buf, n, "%s", rr_view_model_label(vv->model));
     else if (vv->scene[0])
         snprintf(buf, n, "%s", vv->scene);
     else
-        snprintf(buf, n, "%s", vv->model[0] ? vv->model : "run");
+        snprintf(buf, n, "%s", vv->model[0] ? rr_view_model_label(vv->model) : "run");
 }
 
 static double children_cpu_s(void) {
@@ -169,8 +170,10 @@ static json_object *manifest(const manifest_in *m) {
     json_object_object_add(root, "renderer", ren);
     json_object *op = json_object_new_object();
     json_object_object_add(op, "camera", json_object_new_string(rr_camera_name(o->camera)));
-    json_object_object_add(
-        op, "inset", json_object_new_string(o->inset ? rr_camera_name(o->inset_camera) : "none"));
+    json_object_object_add(op, "inset",
+                           json_object_new_string(info->inset_label[0]
+                                                      ? rr_camera_name(rr_replay_inset_camera(o))
+                                                      : "none"));
     json_object_object_add(op, "msaa", json_object_new_int(info->samples));
     json_object_object_add(op, "shadows", json_object_new_boolean(o->shadows));
     json_object_object_add(op, "png_level", json_object_new_int(o->png_level));

@@ -420,3 +420,9 @@ void rr_view_camera(const rr_view *v, const rr_frame *f, rr_camera_kind k, rr_ca
     }
     }
 }
+
+const char *rr_view_model_label(const char *model) {
+    if (!model || !model[0])
+        return NULL;
+    return !strcmp(model, "9dof") ? "9-DOF" : !strcmp(model, "3dof") ? "3-DOF" : model;
+}
