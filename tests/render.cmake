@@ -50,6 +50,6 @@ endif()
 # The inset/overlay rule and the compact HUD on the default and SUV scenes (issue 15): layout
 # and camera placement only, no frame drawn.
 if(TARGET rr_replay AND TARGET rr_hud)
-  rr_add_test(NAME test_overlay_rule SOURCES test_overlay_rule.c LIBS rr_replay rr_io rr_sim
+  rr_add_test(NAME test_overlay_rule SOURCES test_overlay_rule.c LIBS rr_replay rr_scene rr_io rr_sim
     LABELS render hud TIMEOUT 180 ENV ${RR_RENDER_TEST_ENV})
 endif()

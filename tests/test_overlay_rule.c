@@ -18,6 +18,7 @@
 #include "rollreplay/rr_io.h"
 #include "rollreplay/rr_render.h"
 #include "rollreplay/rr_replay.h"
+#include "rollreplay/rr_scene.h"
 #include "rollreplay/rr_sim.h"
 #include "rr_test.h"
 
@@ -37,7 +38,7 @@ static int load_run(const char *scene, rr_traj *tr) {
     RR_CHECK(rr_scene_traj_meta(sc, tr) == RR_OK);
     rr_maneuver man = sc->maneuver;
     rr_run_result *res = calloc(1, sizeof *res);
-    st = rr_simulate(&sc->model, &man, &sc->sim, tr, res, NULL, NULL);
+    st = rr_simulate(&sc->model, &man, &sc->sim, tr, res, NULL, NULL, NULL);
     RR_CHECK(st == RR_OK);
     free(res);
     rr_scene_free(sc);
