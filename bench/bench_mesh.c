@@ -1,10 +1,12 @@
 /* bench_mesh.c - frame time at 1280x720 for body meshes of growing size, with and without the
  * load-time simplification (issue 13): the default body (10188 triangles), the default body with
  * every triangle split 2 x 2 (40752, "41k") and 5 x 5 (254700, "over 200k"), each drawn full and
- * simplified to the default budget. Meshes are generated into --out (OBJ with the default
- * materials). Prints load and draw times (median over the frames) and the ratio to the default
- * body. Not a test: run from the source root, on an otherwise idle machine for clean numbers:
- *   build/bench/bench_mesh [--frames 20] [--out build/bench_mesh] */
+ * simplified to the budget (default: the library's, rr_mesh_opts_default). Meshes are generated
+ * into --out (OBJ with the default materials, and without them for the silhouette check). Prints
+ * load and draw times (median over the frames, best of --repeat interleaved rounds), whether the
+ * body's back faces are culled, the ratio to the default body, and how far the simplified
+ * silhouette moved at 720p (mean distance in pixels). Not a test: run from the source root:
+ *   build/bench/bench_mesh [--frames 20] [--repeat 1] [--budget N] [--out build/bench_mesh] */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -62,17 +64,18 @@ static int read_obj(const char *path, obj *m) {
 }
 
 /* every triangle split n x n (flat: the normals are made per face at load) */
-static long write_split(const obj *m, int n, const char *path) {
+static long write_split(const obj *m, int n, const char *path, int materials) {
     FILE *f = fopen(path, "w");
     if (!f)
         return -1;
-    fprintf(f, "mtllib sedan_body.mtl\n");
+    if (materials)
+        fprintf(f, "mtllib sedan_body.mtl\n");
     long nv = 0, nt = 0;
     int cur = -2;
     for (int t = 0; t < m->nt; t++) {
         const float *c[3] = {m->v + 3 * m->f[3 * t], m->v + 3 * m->f[3 * t + 1],
                              m->v + 3 * m->f[3 * t + 2]};
-        if (m->mat[t] != cur) {
+        if (materials && m->mat[t] != cur) {
             cur = m->mat[t];
             fprintf(f, "usemtl %s\n", m->mats[cur]);
         }
@@ -110,14 +113,21 @@ static int cmp_double(const void *a, const void *b) {
 
 typedef struct result {
     double load_ms, frame_ms;
-    int drawn, file;
+    int drawn, file, culled;
 } result;
 
-static int bench(const rr_view *v, const char *body, int budget, int frames, result *res) {
+/* one renderer for body at budget: load time, median frame time; img (nullable) gets frame 0 */
+static int bench(const rr_view *v, const char *body, int budget, const float *color, int shadows,
+                 int frames, result *res, rr_image *img0) {
     rr_render_opts o;
     rr_render_opts_default(&o);
     o.body_mesh = body;
     o.mesh.max_triangles = budget;
+    o.shadows = shadows;
+    if (color) {
+        o.mesh.body_color_set = 1;
+        memcpy(o.mesh.body_color, color, sizeof o.mesh.body_color);
+    }
     rr_renderer *r = NULL;
     rr_diag d;
     double t0 = rr_clock_ms();
@@ -131,6 +141,7 @@ static int bench(const rr_view *v, const char *body, int budget, int frames, res
     res->load_ms = rr_clock_ms() - t0;
     res->drawn = rr_renderer_info(r)->body_report.triangles_drawn;
     res->file = rr_renderer_info(r)->body_report.triangles_file;
+    res->culled = rr_renderer_info(r)->body_report.culled;
     rr_image img;
     rr_image_init(&img, o.width, o.height);
     rr_frame *fr = malloc(sizeof *fr);
@@ -141,6 +152,9 @@ static int bench(const rr_view *v, const char *body, int budget, int frames, res
         st = rr_render_frame(r, fr, &img, NULL);
         if (j >= 0)
             ms[j] = rr_clock_ms() - a;
+        if (j == 0 && img0 && rr_image_init(img0, img.w, img.h) == RR_OK)
+            for (int y = 0; y < img.h; y++)
+                memcpy(img0->rgba + y * img0->stride, img.rgba + y * img.stride, 4 * (size_t)img.w);
     }
     qsort(ms, (size_t)frames, sizeof *ms, cmp_double);
     res->frame_ms = 0.5 * (ms[(frames - 1) / 2] + ms[frames / 2]);
@@ -151,22 +165,54 @@ static int bench(const rr_view *v, const char *body, int budget, int frames, res
     return st;
 }
 
+static int magenta(const unsigned char *p) { return p[0] > 150 && p[1] < 90 && p[2] > 150; }
+
+/* the body drawn magenta (no materials, no shadows), full and simplified: the differing body
+ * pixels over the full one's outline length, i.e. the mean distance the silhouette moved */
+static double silhouette_px(const rr_image *a, const rr_image *s) {
+    long xor_px = 0, edge = 0;
+    for (int y = 1; y < a->h - 1; y++)
+        for (int x = 1; x < a->w - 1; x++) {
+            const unsigned char *pa = a->rgba + y * a->stride + 4 * x;
+            int ma = magenta(pa), ms = magenta(s->rgba + y * s->stride + 4 * x);
+            xor_px += ma != ms;
+            if (ma && !(magenta(pa + 4) && magenta(pa - 4) && magenta(pa + a->stride) &&
+                        magenta(pa - a->stride)))
+                edge++;
+        }
+    return edge > 0 ? (double)xor_px / (double)edge : -1.0;
+}
+
 int main(int argc, char **argv) {
-    int frames = 20;
+    int frames = 20, repeat = 1;
+    rr_mesh_opts mdef;
+    rr_mesh_opts_default(&mdef);
+    int budget = mdef.max_triangles;
     const char *out = "build/bench_mesh";
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--frames") && i + 1 < argc)
             frames = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--repeat") && i + 1 < argc)
+            repeat = atoi(argv[++i]);
+        else if (!strcmp(argv[i], "--budget") && i + 1 < argc)
+            budget = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--out") && i + 1 < argc)
             out = argv[++i];
         else {
-            fprintf(stderr, "usage: bench_mesh [--frames N] [--out DIR]\n");
+            fprintf(stderr, "usage: bench_mesh [--frames N] [--repeat R] [--budget TRIANGLES] "
+                            "[--out DIR]\n");
             return 2;
         }
     }
     if (frames < 3)
         frames = 3;
-    char src[1100], path41[1200], path200[1200], cmd[4096];
+    if (repeat < 1)
+        repeat = 1;
+    if (budget < 1) {
+        fprintf(stderr, "bench_mesh: --budget: expected a triangle count >= 1\n");
+        return 2;
+    }
+    char src[1100], path41[1200], path200[1200], plain41[1200], plain200[1200], cmd[4096];
     if (rr_render_find_asset("vehicle/sedan_body.obj", src, sizeof src) != RR_OK)
         return 2;
     mkdir(out, 0755);
@@ -178,9 +224,12 @@ int main(int argc, char **argv) {
         return 2;
     snprintf(path41, sizeof path41, "%s/body_41k.obj", out);
     snprintf(path200, sizeof path200, "%s/body_255k.obj", out);
-    long n41 = write_split(&m, 2, path41), n200 = write_split(&m, 5, path200);
+    snprintf(plain41, sizeof plain41, "%s/body_41k_plain.obj", out);
+    snprintf(plain200, sizeof plain200, "%s/body_255k_plain.obj", out);
+    long n41 = write_split(&m, 2, path41, 1), n200 = write_split(&m, 5, path200, 1);
+    if (write_split(&m, 2, plain41, 0) != n41 || write_split(&m, 5, plain200, 0) != n200)
+        return 2;
     fprintf(stderr, "bench_mesh: %ld and %ld triangle bodies in %s\n", n41, n200, out);
-
     /* a drive with some roll and yaw: the view of a partial trajectory */
     rr_traj tr;
     rr_traj_init_empty(&tr);
@@ -205,24 +254,47 @@ int main(int argc, char **argv) {
         int budget;
     } cfg[] = {{"default body", NULL, 0},
                {"41k body, full", path41, 0},
-               {"41k body, simplified", path41, 20000},
+               {"41k body, simplified", path41, budget},
                {"255k body, full", path200, 0},
-               {"255k body, simplified", path200, 20000}};
-    printf("1280x720, %d frames each (median), msaa 4, shadows, no HUD\n", frames);
-    printf("%-24s %10s %10s %10s %10s %8s\n", "body", "triangles", "drawn", "load ms", "frame ms",
-           "ratio");
-    double ref = 0;
-    for (size_t k = 0; k < sizeof cfg / sizeof cfg[0]; k++) {
+               {"255k body, simplified", path200, budget}};
+    enum { NCFG = sizeof cfg / sizeof cfg[0] };
+    result best[NCFG];
+    char defpath[1200];
+    if (rr_render_find_asset("vehicle/sedan_body.gltf", defpath, sizeof defpath))
+        return 2;
+    /* the configurations in turn, repeat times over: the best median of each (a shared machine
+     * slows whichever runs when it is busy; interleaving spreads that over all of them) */
+    for (int rep = 0; rep < repeat; rep++)
+        for (int k = 0; k < NCFG; k++) {
+            result r;
+            if (bench(&v, cfg[k].path ? cfg[k].path : defpath, cfg[k].budget, NULL, 1, frames, &r,
+                      NULL))
+                return 2;
+            if (rep == 0 || r.frame_ms < best[k].frame_ms)
+                best[k] = r;
+        }
+    printf("1280x720, %d frames each (median, best of %d interleaved rounds), msaa 4, shadows, "
+           "no HUD; budget %d\n",
+           frames, repeat, budget);
+    printf("%-24s %10s %10s %7s %10s %10s %8s\n", "body", "triangles", "drawn", "culled", "load ms",
+           "frame ms", "ratio");
+    for (int k = 0; k < NCFG; k++)
+        printf("%-24s %10d %10d %7s %10.0f %10.1f %8.2f\n", cfg[k].name, best[k].file,
+               best[k].drawn, best[k].culled ? "yes" : "no", best[k].load_ms, best[k].frame_ms,
+               best[k].frame_ms / best[0].frame_ms);
+    /* silhouettes at 720p: the body in one flat colour, full against simplified */
+    static const float magenta_lin[3] = {1.0f, 0.0f, 1.0f};
+    const char *plain[2] = {plain41, plain200};
+    for (int k = 0; k < 2; k++) {
+        rr_image full, simp;
         result r;
-        char path[1200];
-        if (!cfg[k].path && rr_render_find_asset("vehicle/sedan_body.gltf", path, sizeof path))
+        if (bench(&v, plain[k], 0, magenta_lin, 0, 3, &r, &full) ||
+            bench(&v, plain[k], budget, magenta_lin, 0, 3, &r, &simp))
             return 2;
-        if (bench(&v, cfg[k].path ? cfg[k].path : path, cfg[k].budget, frames, &r))
-            return 2;
-        if (k == 0)
-            ref = r.frame_ms;
-        printf("%-24s %10d %10d %10.0f %10.1f %8.2f\n", cfg[k].name, r.file, r.drawn, r.load_ms,
-               r.frame_ms, r.frame_ms / ref);
+        printf("silhouette, %s body simplified to %d: moved %.3f px on average\n",
+               k ? "255k" : "41k", r.drawn, silhouette_px(&full, &simp));
+        rr_image_free(&full);
+        rr_image_free(&simp);
     }
     rr_view_free(&v);
     rr_traj_free(&tr);

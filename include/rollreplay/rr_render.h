@@ -81,6 +81,8 @@ typedef struct rr_mesh_report {
     char axes[48]; /* "iso", "gltf", "up=+z,forward=+x" as used */
     char why[160]; /* "given", "file metadata (UpAxis)", "guessed from the bounding box" */
     int normals_made, colour_default; /* flat normals made, body paint given to a part */
+    int culled; /* closed and wound outward: back faces culled (0: drawn two-sided, which costs
+                 * llvmpipe about twice the triangles and fragments) */
 } rr_mesh_report;
 
 typedef struct rr_render_opts {

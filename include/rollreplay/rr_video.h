@@ -19,6 +19,9 @@ extern "C" {
 #endif
 
 /* ---------------------------------------------------------------- ffmpeg video */
+/* the x264 preset used when none is given (ffmpeg's own default is medium) */
+#define RR_VIDEO_X264_PRESET "veryfast"
+
 typedef enum rr_video_format { RR_VIDEO_MP4 = 0, RR_VIDEO_WEBM, RR_VIDEO_GIF } rr_video_format;
 
 typedef struct rr_video_opts {
@@ -26,7 +29,8 @@ typedef struct rr_video_opts {
     int crf;            /* quality, lower is better: default 20 (H.264 0..51, VP9 0..63);
                          * unused for GIF */
     const char *codec;  /* ffmpeg encoder name; NULL: by format (libx264, libvpx-vp9, gif) */
-    const char *preset; /* x264 preset ("medium" ...); NULL: ffmpeg's default */
+    const char *preset; /* encoder preset ("medium" ...); NULL: RR_VIDEO_X264_PRESET for libx264,
+                           the encoder's own default for the others */
     const char *ffmpeg; /* program to run; NULL: $RR_FFMPEG, else "ffmpeg" on PATH */
 } rr_video_opts;
 

@@ -23,6 +23,7 @@
 #include "render_ctx.h"
 #include "render_gl.h"
 #include "render_shaders.h"
+#include "render_weld.h"
 #include "rollreplay/rr_mat4.h"
 #include "rollreplay/rr_render.h"
 
@@ -150,21 +151,9 @@ static void vertex_layout(void) {
 /* ---------------------------------------------------------------- winding check
  * Back-face culling halves the triangles llvmpipe shades, but only a closed mesh wound outward
  * may be culled: a mesh from elsewhere with mixed or inward winding is drawn two-sided. Closed
- * and consistent: with vertices welded by position, every directed edge (u, v) is matched by as
- * many (v, u); outward: each connected piece encloses a positive signed volume. */
-typedef struct weld_key {
-    float p[3];
-    unsigned idx;
-} weld_key;
-
-static int cmp_weld(const void *a, const void *b) {
-    const weld_key *x = a, *y = b;
-    for (int k = 0; k < 3; k++)
-        if (x->p[k] != y->p[k])
-            return x->p[k] < y->p[k] ? -1 : 1;
-    return x->idx < y->idx ? -1 : (x->idx > y->idx);
-}
-
+ * and consistent: with vertices welded by position (rr_weld_ids: equal or within RR_WELD_EPS of
+ * the size), every directed edge (u, v) is matched by as many (v, u); outward: each connected
+ * piece encloses a positive signed volume. */
 static int cmp_u64(const void *a, const void *b) {
     unsigned long long x = *(const unsigned long long *)a, y = *(const unsigned long long *)b;
     return x < y ? -1 : (x > y);
@@ -180,21 +169,13 @@ static unsigned uf_find(unsigned *par, unsigned i) {
 
 static int mesh_closed_outward(const rr_mesh *m) {
     size_t nv = (size_t)m->nverts, nt = (size_t)m->ntris;
-    weld_key *keys = malloc(nv * sizeof *keys);
     unsigned *id = malloc(nv * sizeof *id), *par = malloc(nv * sizeof *par);
     unsigned long long *e = malloc(nt * 3 * sizeof *e), *rev = malloc(nt * 3 * sizeof *rev);
     double *vol = malloc(nv * sizeof *vol);
-    int ok = keys && id && par && e && rev && vol;
+    int ok = id && par && e && rev && vol;
+    if (ok)
+        ok = rr_weld_ids(m->vert, 9, nv, id) == 0; /* welded by position (render_weld.h) */
     if (ok) {
-        for (size_t k = 0; k < nv; k++) {
-            memcpy(keys[k].p, m->vert + k * 9, sizeof keys[k].p);
-            keys[k].idx = (unsigned)k;
-        }
-        qsort(keys, nv, sizeof *keys, cmp_weld);
-        for (size_t k = 0; k < nv; k++) {
-            int same = k > 0 && !memcmp(keys[k].p, keys[k - 1].p, sizeof keys[k].p);
-            id[keys[k].idx] = same ? id[keys[k - 1].idx] : keys[k].idx;
-        }
         for (size_t k = 0; k < nv; k++)
             par[k] = (unsigned)k;
         size_t ne = 0;
@@ -235,7 +216,6 @@ static int mesh_closed_outward(const rr_mesh *m) {
         for (size_t k = 0; ok && k < nv; k++)
             ok = isnan(vol[k]) || vol[k] > 0.0;
     }
-    free(keys);
     free(id);
     free(par);
     free(e);
@@ -551,6 +531,8 @@ int rr_renderer_create(rr_renderer **out, const rr_render_opts *o, const rr_view
     }
     upload_mesh(&r->body, &body);
     upload_mesh(&r->wheel, &wheel);
+    r->info.body_report.culled = r->body.cull;
+    r->info.wheel_report.culled = r->wheel.cull;
     rr_mesh_free(&body);
     rr_mesh_free(&wheel);
     make_ground(&r->ground);

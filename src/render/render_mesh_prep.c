@@ -14,6 +14,7 @@
 #include <meshoptimizer.h>
 
 #include "render_mesh.h"
+#include "render_weld.h"
 
 /* the default body's paint (assets/vehicle/README.md), linear RGB */
 static const float default_paint[3] = {0.05f, 0.20f, 0.62f};
@@ -266,6 +267,12 @@ static int simplify(mesh_raw *raw, long budget, double *err_out) {
         v[k * 11 + 9] = raw->has_normal[k];
         v[k * 11 + 10] = raw->has_colour[k];
     }
+    /* points within RR_WELD_EPS take one position first (remap holds their ids for now): a
+     * crack of rounding between two faces is no border to the simplifier, which keeps borders,
+     * so the two sides would be simplified apart and the result could not be culled */
+    if (rr_weld_ids(v, 11, nv, remap) == 0)
+        for (size_t k = 0; k < nv; k++)
+            memcpy(v + k * 11, v + (size_t)remap[k] * 11, 3 * sizeof(float));
     size_t nu = meshopt_generateVertexRemap(remap, raw->index, ni, v, nv, 11 * sizeof(float));
     meshopt_remapIndexBuffer(idx, raw->index, ni, remap);
     meshopt_remapVertexBuffer(v, v, nv, 11 * sizeof(float), remap);

@@ -267,9 +267,15 @@ int rr_video_open(rr_video **out, const char *path, int w, int h, const rr_video
             arg(a, "-row-mt");
             arg(a, "1");
         }
-        if (o->preset && *o->preset) {
+        /* x264 without a preset given: veryfast (RR_VIDEO_X264_PRESET), not ffmpeg's medium. At
+         * CRF 20 on the default scene it makes a file of the same size for 0.4 of the CPU (the
+         * encoder shares two cores with the drawing): docs/video.md, "What a video costs" */
+        const char *preset = o->preset && *o->preset     ? o->preset
+                             : !strcmp(codec, "libx264") ? RR_VIDEO_X264_PRESET
+                                                         : NULL;
+        if (preset) {
             arg(a, "-preset");
-            arg(a, o->preset);
+            arg(a, preset);
         }
         arg(a, "-pix_fmt");
         arg(a, "yuv420p");
