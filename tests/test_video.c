@@ -446,6 +446,13 @@ static void test_keyframes_vs_summary(void) {
             RR_CHECK_MSG(strstr(l1, "two-wheel lift (right side)  t = 2.6") == l1, "%s", l1);
             RR_CHECK(strstr(l2, "roll ") == l2 && strstr(l2, " mm"));
         }
+    /* the first lift is the instant the load reaches zero: "lift-off", never "gap 0 mm" */
+    for (int i = 0; i < n; i++)
+        if (k[i].kind == RR_KEY_FIRST_LIFT) {
+            rr_keyframe_caption(&k[i], l1, sizeof l1, l2, sizeof l2);
+            RR_CHECK_MSG(!strstr(l2, "gap 0 mm") && (k[i].gap >= 0.5e-3 || strstr(l2, "lift-off")),
+                         "%s", l2);
+        }
 
     /* the sheet: one flat colour per key frame, each thumbnail where the layout says */
     rr_image fr[RR_KEY_COUNT];

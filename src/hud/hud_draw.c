@@ -845,7 +845,9 @@ int hud_lift_label(cairo_t *cr, const rr_hud *hud, const hud_layout *L, const rr
 
     if (!in->lifted[i] || !in->wheel_visible[i] || !isfinite(px) || !isfinite(py))
         return 0;
-    if (isfinite(in->gap_m[i]))
+    if (isfinite(in->gap_m[i]) && fabs(in->gap_m[i]) < 0.5e-3)
+        snprintf(text, sizeof text, "%s lift-off", WHEEL[i]); /* never "+0 mm" */
+    else if (isfinite(in->gap_m[i]))
         snprintf(text, sizeof text, "%s %+.0f mm", WHEEL[i], in->gap_m[i] * 1000.0);
     else
         snprintf(text, sizeof text, "%s lifted", WHEEL[i]);

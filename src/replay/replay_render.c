@@ -515,8 +515,9 @@ int rr_replay_render(rr_traj *tr, const rr_replay_source *src, const rr_replay_o
         rr_sheet_opts so;
         rr_sheet_opts_default(&so);
         char title[300];
+        const char *ml = rr_view_model_label(view.veh.model); /* "9-DOF", as the HUD */
         snprintf(title, sizeof title, "%.200s  %.60s", view.veh.scene[0] ? view.veh.scene : label,
-                 view.veh.model);
+                 ml ? ml : "");
         so.title = title;
         so.t0 = t0;
         so.t1 = t1;

@@ -118,8 +118,15 @@ void rr_keyframe_caption(const rr_keyframe *k, char *line1, size_t n1, char *lin
         snprintf(extra, sizeof extra, " (%s side)", k->wheel > 0 ? "left" : "right");
     snprintf(line1, n1, "%s%s  t = %.3f s", rr_keyframe_name(k->kind), extra, k->t);
     char gap[48] = "";
+    /* the first lift is the instant the wheel's load reaches zero: its gap is still 0 mm, so it
+     * says "lift-off" rather than "gap 0 mm" */
     if ((k->kind == RR_KEY_FIRST_LIFT || k->kind == RR_KEY_TWO_WHEEL_LIFT) && !isnan(k->gap))
-        snprintf(gap, sizeof gap, "  gap %.0f mm", 1e3 * k->gap);
+    {
+        if (fabs(k->gap) < 0.5e-3)
+            snprintf(gap, sizeof gap, "  lift-off");
+        else
+            snprintf(gap, sizeof gap, "  gap %.0f mm", 1e3 * k->gap);
+    }
     snprintf(line2, n2, "roll %.*f %s  RCF %.2f m2/s2  ay %.2f g%s", k->angles_deg ? 1 : 3,
              k->phi * rr_angle_scale(k->angles_deg), rr_angle_unit(k->angles_deg), k->rcf,
              k->ay / RR_G, gap);
