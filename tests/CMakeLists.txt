@@ -14,7 +14,7 @@ function(rr_add_test)
 endfunction()
 
 # Per-module test lists, each owned with its module.
-foreach(mod common sim tyre io assets view render hud plot compare video replay cli sweep slurm hardening fuzz)
+foreach(mod common sim tyre io assets view render hud plot compare video replay cli sweep slurm hardening fuzz docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${mod}.cmake)
     include(${CMAKE_CURRENT_SOURCE_DIR}/${mod}.cmake)
   endif()

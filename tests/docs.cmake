@@ -1,0 +1,11 @@
+# The documentation's pictures and examples (label docs).
+# test_readme_images: docs/img/ is what tools/readme-images.sh makes with the current code,
+# within the golden frames' gate (tests/docs/test_readme_images.sh).
+if(TARGET rollreplay AND TARGET rr_render AND TARGET rr_plot)
+  add_test(NAME test_readme_images
+           COMMAND bash ${RR_SOURCE_DIR}/tests/docs/test_readme_images.sh
+                   $<TARGET_FILE:rollreplay> ${CMAKE_BINARY_DIR}/readme_images
+           WORKING_DIRECTORY ${RR_SOURCE_DIR})
+  set_tests_properties(test_readme_images PROPERTIES LABELS "docs;render" TIMEOUT 300
+    ENVIRONMENT "${RR_RENDER_TEST_ENV}")
+endif()
