@@ -5,3 +5,7 @@ if(RR_SANITIZE)
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(rr_sanitize INTERFACE -fsanitize=address,undefined)
 endif()
+# RR_FUZZ (clang): coverage for libFuzzer in every library; tests/fuzz.cmake links the fuzzers
+if(RR_FUZZ)
+  target_compile_options(rr_sanitize INTERFACE -fsanitize=fuzzer-no-link)
+endif()

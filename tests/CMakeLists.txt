@@ -13,6 +13,11 @@ function(rr_add_test)
     ENVIRONMENT "RR_SOURCE_DIR=${RR_SOURCE_DIR};RR_BUILD_DIR=${CMAKE_BINARY_DIR};${T_ENV}")
 endfunction()
 
+# The libFuzzer build (RR_FUZZ, clang) has the fuzz targets only.
+if(RR_FUZZ)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz.cmake)
+  return()
+endif()
 # Per-module test lists, each owned with its module.
 foreach(mod common sim tyre io assets view render hud plot compare video replay cli sweep slurm hardening fuzz docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${mod}.cmake)

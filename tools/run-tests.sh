@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# The whole test suite: a warnings-as-errors build and an ASan+UBSan build, each run with ctest.
+# The whole test suite: a warnings-as-errors build and an ASan+UBSan build, each run with ctest
+# (tests labelled slow, the assimp-testmodels sweep, in the Release build only), then the bounded
+# fuzz runs (tools/fuzz.sh).
 # usage: bash tools/run-tests.sh [extra ctest args]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -18,5 +20,12 @@ cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" \
 LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0" \
 UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
-  ctest --test-dir build-asan --output-on-failure -j"$jobs" "$@"
-echo "all tests passed (Release -Werror and ASan+UBSan builds)"
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE slow "$@"
+# each libFuzzer target of tests/fuzz for a bounded time (RR_FUZZ_SECONDS, default 25), when
+# clang is there: a new crash or hang fails the run (tools/fuzz.sh says where it is kept)
+if command -v clang >/dev/null; then
+  bash tools/fuzz.sh "${RR_FUZZ_SECONDS:-25}"
+else
+  echo "fuzz: clang not found, the bounded fuzz runs were skipped"
+fi
+echo "all tests passed (Release -Werror and ASan+UBSan builds, slow tests in Release only)"

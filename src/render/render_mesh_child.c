@@ -95,8 +95,9 @@ static void child_main(int rfd, int efd, const char *path, const char *what,
     if (nul < 0 || dup2(nul, 0) < 0 || dup2(nul, 1) < 0 || dup2(efd, 2) < 0 || dup2(rfd, 3) < 0)
         _exit(126);
     /* descriptors 4 and up (the parent's outputs, locks, pipes to ffmpeg) are not the import's */
-    for (int fd = 4; fd < 1024; fd++)
-        (void)close(fd);
+    if (close_range(4, ~0U, 0) != 0)
+        for (int fd = 4; fd < 1024; fd++)
+            (void)close(fd);
     set_limit(RLIMIT_CORE, 0, 0);
     set_limit(RLIMIT_FSIZE, 0, 0);
     set_limit(RLIMIT_CPU, (rlim_t)cpu_s, (rlim_t)cpu_s + 1);

@@ -306,7 +306,12 @@ static inline void sincos_i(double x, double *sn, double *cs) { /* rr_fast_sinco
 void rr_fast_sincos(double x, double *sn, double *cs) { sincos_i(x, sn, cs); }
 
 #if defined(__GNUC__)
-static int sincos4_small(const double *x, double *sn, double *cs);
+/* clang wants the clones named on the first declaration too */
+#if defined(__x86_64__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+static int
+sincos4_small(const double *x, double *sn, double *cs);
 #endif
 void rr_fast_sincos_n(int n, const double *x, double *sn, double *cs) {
     int i = 0;
