@@ -87,6 +87,21 @@ static void test_temp_names(void) {
     RR_CHECK(strcmp(a.tmp, b.tmp) != 0);
     RR_CHECK(!strncmp(a.tmp, at(".same.txt."), strlen(at(".same.txt."))));
     RR_CHECK(strstr(a.tmp, ".tmp.") == NULL);
+    /* the name says whose it is (a later run removes a dead writer's leftovers) */
+    {
+        char name[256];
+        long pid = 0;
+        const char *base = strrchr(a.tmp, '/') + 1;
+        RR_CHECK(rr_wfile_temp_parse(base, name, sizeof name, &pid) == 1);
+        RR_CHECK(!strcmp(name, "same.txt") && pid == (long)getpid());
+        RR_CHECK(rr_wfile_temp_parse(".a.b.12.0123456789abcdef.tmp", name, sizeof name, &pid) &&
+                 !strcmp(name, "a.b") && pid == 12);
+        RR_CHECK(!rr_wfile_temp_parse("same.txt", name, sizeof name, &pid));
+        RR_CHECK(!rr_wfile_temp_parse(".x.0123456789abcdef.tmp", name, sizeof name, &pid));
+        RR_CHECK(!rr_wfile_temp_parse(".x.12.0123456789ABCDEF.tmp", name, sizeof name, &pid));
+        RR_CHECK(!rr_wfile_temp_parse("..12.0123456789abcdef.tmp", name, sizeof name, &pid));
+        RR_CHECK(!rr_wfile_temp_parse("x.tmp.12", name, sizeof name, &pid));
+    }
     struct stat sb;
     RR_CHECK(lstat(a.tmp, &sb) == 0 && S_ISREG(sb.st_mode) && sb.st_nlink == 1);
     fputs("a", a.f);

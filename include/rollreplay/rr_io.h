@@ -20,11 +20,12 @@ extern "C" {
 
 /* ---------------------------------------------------------------- safe writes */
 /* The one way rollreplay writes a file. The data goes to a temp file in the target's directory,
- * created with O_CREAT|O_EXCL|O_NOFOLLOW under an unpredictable name (".<name>.<16 random hex
- * digits>.tmp", mode 0666 less the umask): a file or symlink planted there cannot redirect the
- * write. It is then flushed, fsynced, renamed over the target, and the directory is fsynced.
- * On any failure the target is left as it was and the temp removed. I/O errors carry the errno
- * text ("No space left on device").
+ * created with O_CREAT|O_EXCL|O_NOFOLLOW under an unpredictable name (".<name>.<pid>.<16 random
+ * hex digits>.tmp", mode 0666 less the umask): a file or symlink planted there cannot redirect the
+ * write; the writer's pid lets a later run tell a dead writer's leftovers (rr_wfile_temp_parse). It
+ * is then flushed, fsynced, renamed over the target, and the directory is fsynced. On any failure
+ * the target is left as it was and the temp removed. I/O errors carry the errno text ("No space
+ * left on device").
  *
  * With RR_WRITE_NOREPLACE the target is never overwritten: the temp is hard-linked to it (which
  * fails if it exists, also when another process created it meanwhile) and unlinked; an existing
@@ -58,6 +59,9 @@ int rr_wfile_commit(rr_wfile *w, rr_diag *d);
 void rr_wfile_abort(rr_wfile *w);
 /* errno text for a failed write on w's stream, "write error" when errno says nothing. */
 const char *rr_wfile_strerror(int errnum);
+/* 1 when a directory entry is one of rr_wfile's temporaries: the target's name goes into name
+ * (n bytes) and the writer's pid into *pid; else 0. */
+int rr_wfile_temp_parse(const char *entry, char *name, size_t n, long *pid);
 
 /* The whole-file variant: the callback writes to f and returns RR_OK or an error; on any failure
  * the temp file is removed and path is untouched. rr_write_atomic replaces an existing file. */

@@ -331,6 +331,10 @@ typedef struct rr_replay_grid_result {
     char frame_dir[1100]; /* DIR/frames (DIR with no PNGs) */
     char json_path[1100]; /* DIR/grid.json */
     double wall_s;        /* the frame loop */
+    long done;            /* frames on disk when it returned */
+    long reused;          /* frames kept from an earlier run (o->resume) */
+    long redrawn;         /* frames found damaged or without a record, drawn again */
+    int interrupted;      /* 1: stopped by o->stop (returned RR_EINTERRUPTED) */
 } rr_replay_grid_result;
 
 /* Several runs side by side at one time base (the union of their spans, or o's time range
@@ -338,6 +342,10 @@ typedef struct rr_replay_grid_result {
  * above tile k (NULL: scene and model of each run), cols tiles per row (< 1: all in one row up
  * to 3, else a square). o->width x o->height is the size of each tile; the inset and key frames
  * are not drawn. Writes outdir/frames/, outdir/frames.csv, outdir/grid.json and the video.
+ * The frames are journaled like a render's (DIR/journal/, locked, each frame recorded with its
+ * SHA-256 after its rename): o->stop stops after the frame being written (grid.json then says
+ * "complete": false; RR_EINTERRUPTED) and o->resume keeps the recorded frames of the same grid
+ * (same runs' trajectories, labels and settings; else RR_EINVAL naming what changed).
  * Returns RR_OK or an error with d and res->what filled. Nullable: labels, d. */
 int rr_replay_grid(const char *const *runs, const char *const *labels, int n, int cols,
                    const char *outdir, const rr_replay_opts *o, rr_replay_grid_result *res,

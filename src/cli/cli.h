@@ -3,6 +3,7 @@
 #ifndef RR_CLI_H
 #define RR_CLI_H
 
+#include <signal.h>
 #include <stdio.h>
 
 #include "rollreplay/rr_common.h"
@@ -84,5 +85,15 @@ enum {
 int rr_cli_budget_option(int argc, char **argv, int *i, unsigned which, struct rr_budget *b);
 /* The --help lines of those options. */
 void rr_cli_budget_usage(FILE *f, unsigned which);
+
+/* SIGINT / SIGTERM ask a long command to stop after the frame (or case) in hand: the handler
+ * sets rr_cli_stop to the signal, the library looks at it (rr_replay_opts.stop) and cleans up. */
+extern volatile sig_atomic_t rr_cli_stop;
+void rr_cli_catch_signals(void);
+/* exit status of a command stopped by rr_cli_stop: 143 for SIGTERM, else 130 */
+int rr_cli_stop_status(void);
+/* "rollreplay CMD ARGS... --resume": argv again (argv[0] the command's name, as the commands
+ * receive it) with --force and --resume dropped, words quoted for sh where needed */
+void rr_cli_resume_hint(const char *cmd, int argc, char **argv, char *buf, size_t n);
 
 #endif

@@ -2,6 +2,7 @@
 #include <errno.h>
 #include <float.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -169,4 +170,37 @@ void rr_cli_budget_usage(FILE *f, unsigned which) {
     if (which & RR_CLI_BUDGET_MEMORY)
         fprintf(f,
                 "  --max-memory SIZE   refuse a run estimated to need more memory (default 4G)\n");
+}
+
+/* ---------------------------------------------------------------- signals */
+volatile sig_atomic_t rr_cli_stop;
+
+static void on_stop_signal(int sig) { rr_cli_stop = sig; }
+
+void rr_cli_catch_signals(void) {
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = SA_RESTART; /* writes and waits go on; the loop looks at the flag */
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+}
+
+int rr_cli_stop_status(void) { return rr_cli_stop == SIGTERM ? 143 : 130; }
+
+void rr_cli_resume_hint(const char *cmd, int argc, char **argv, char *buf, size_t n) {
+    snprintf(buf, n, "rollreplay %s", cmd);
+    for (int i = 1; i < argc; i++) {
+        const char *w = argv[i];
+        if (!strcmp(w, "--force") || !strcmp(w, "--resume"))
+            continue;
+        size_t k = strlen(buf);
+        if (strpbrk(w, " \t'\"$\\*?") || !*w)
+            snprintf(buf + k, n - k, " '%s'", w);
+        else
+            snprintf(buf + k, n - k, " %s", w);
+    }
+    size_t k = strlen(buf);
+    snprintf(buf + k, n - k, " --resume");
 }

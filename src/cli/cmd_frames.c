@@ -25,9 +25,6 @@ static void usage(FILE *f) {
                "  --quiet             no summary line\n");
 }
 
-static volatile sig_atomic_t stop_signal;
-static void on_signal(int sig) { stop_signal = sig; }
-
 int cmd_frames(int argc, char **argv) {
     const char *dir = NULL, *video = NULL;
     int quiet = 0;
@@ -76,20 +73,14 @@ int cmd_frames(int argc, char **argv) {
         usage(stderr);
         return 2;
     }
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESTART;
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
+    rr_cli_catch_signals();
     rr_replay_check_result res;
     rr_diag d;
     rr_diag_clear(&d);
-    int st = rr_replay_frames_check(dir, video, &vo, &stop_signal, &res, &d);
+    int st = rr_replay_frames_check(dir, video, &vo, &rr_cli_stop, &res, &d);
     if (st == RR_EINTERRUPTED) {
         fprintf(stderr, "rollreplay: frames: interrupted; nothing was written\n");
-        return stop_signal == SIGTERM ? 143 : 130;
+        return rr_cli_stop_status();
     }
     if (st) {
         rr_cli_error("frames", st, &d);

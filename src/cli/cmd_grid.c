@@ -51,10 +51,14 @@ static void usage(FILE *f) {
                "  --preset NAME       x264 preset (default: ffmpeg's)\n"
                "  --png-level N       zlib level 0..9 (default 1)\n"
                "  --force             overwrite existing frames\n"
+               "  --resume            finish an interrupted grid: keep the frames whose size and\n"
+               "                      SHA-256 match the journal, draw the rest (same grid only)\n"
                "  --independent-scales  each tile scales its own strip chart and gauge (default:\n"
                "                      one scale for all, so equal values look equal)\n"
                "  --quiet             no progress lines\n");
     rr_cli_budget_usage(f, RR_CLI_BUDGET_FRAMES | RR_CLI_BUDGET_PIXELS | RR_CLI_BUDGET_MEMORY);
+    fprintf(f, "Ctrl-C (SIGINT) or SIGTERM finishes the frame being written, stops ffmpeg,\n"
+               "removes temporary files and exits 130 / 143; --resume continues from there.\n");
 }
 
 /* the replay options of a grid (also "sweep render"): 1 = argv[*i] was one (its value taken),
@@ -128,6 +132,8 @@ int rr_cli_grid_option(const char *cmd, int argc, char **argv, int *i, rr_replay
             return rr_cli_bad_value(cmd, o, v, "an integer 0..9");
     } else if (!strcmp(o, "--force")) {
         ro->force = 1;
+    } else if (!strcmp(o, "--resume")) {
+        ro->resume = 1;
     } else if (!strcmp(o, "--independent-scales")) {
         ro->independent_scales = 1;
     } else {
@@ -250,16 +256,31 @@ int cmd_grid(int argc, char **argv) {
         a.o.progress_user = &prog;
         a.o.notice = on_notice;
     }
+    rr_cli_catch_signals();
+    a.o.stop = &rr_cli_stop;
     rr_replay_grid_result res;
     rr_diag d;
     rr_diag_clear(&d);
     int st = rr_replay_grid(a.runs, a.n_labels ? a.labels : NULL, a.n, a.cols,
                             a.outdir ? a.outdir : "out/grid", &a.o, &res, &d);
     rr_replay_release_fonts(); /* every cairo object is gone: LeakSanitizer-clean exit */
+    if (st == RR_EINTERRUPTED) {
+        if (!a.quiet)
+            rr_cli_progress_finish(&prog, (double)res.done);
+        char hint[4096];
+        rr_cli_resume_hint("grid", argc, argv, hint, sizeof hint);
+        fprintf(stderr, "rollreplay: interrupted after %ld/%ld frames; resume with: %s\n", res.done,
+                res.count, hint);
+        return rr_cli_stop_status();
+    }
     if (st) {
         rr_cli_error(res.what, st, &d);
         return 2;
     }
+    if (!a.quiet && (res.reused || res.redrawn))
+        printf("resume: %ld frames kept (size and SHA-256 as recorded), %ld damaged or "
+               "unrecorded drawn again\n",
+               res.reused, res.redrawn);
     if (!a.quiet)
         printf("%ld grid frames of %dx%d in %s (%.1f frames/s)%s%s\n", res.count, res.width,
                res.height, res.frame_dir, res.wall_s > 0 ? (double)res.count / res.wall_s : 0.0,

@@ -438,39 +438,6 @@ static void on_progress(const rr_replay_progress *p, void *user) {
     }
 }
 
-/* ---------------------------------------------------------------- signals */
-/* SIGINT / SIGTERM ask the replay to stop after the frame being written (rr_replay_opts.stop) */
-static volatile sig_atomic_t stop_signal;
-
-static void on_signal(int sig) { stop_signal = sig; }
-
-static void catch_signals(void) {
-    struct sigaction sa;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = SA_RESTART; /* writes and waits go on; the loop looks at the flag */
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
-}
-
-/* the command line again, with --resume instead of --force (words quoted where needed) */
-static void resume_hint(const render_args *a, char *buf, size_t n) {
-    snprintf(buf, n, "rollreplay %s", a->is_run ? "run" : "render");
-    for (int i = 1; i < a->argc; i++) {
-        const char *w = a->argv[i];
-        if (!strcmp(w, "--force") || !strcmp(w, "--resume"))
-            continue;
-        size_t k = strlen(buf);
-        if (strpbrk(w, " \t'\"$\\*?") || !*w)
-            snprintf(buf + k, n - k, " '%s'", w);
-        else
-            snprintf(buf + k, n - k, " %s", w);
-    }
-    size_t k = strlen(buf);
-    snprintf(buf + k, n - k, " --resume");
-}
-
 /* --slurm N: the shard command is this command line without --slurm/--submit/--video (and its
  * options)/--resume/--force; the array adds --shard and --resume, the assemble job the video */
 static int write_slurm(const render_args *a, const char *outdir) {
@@ -550,7 +517,7 @@ static int render_traj(rr_traj *tr, const char *traj_label, const char *traj_sha
         a->o.progress = on_progress;
         a->o.progress_user = &prog;
     }
-    a->o.stop = &stop_signal;
+    a->o.stop = &rr_cli_stop;
     rr_replay_source src = {traj_label, traj_sha, scene_name, outdir,      imp,
                             scene_sha,  a->sets,  a->n_sets,  scene_inputs};
     rr_replay_result res;
@@ -562,10 +529,10 @@ static int render_traj(rr_traj *tr, const char *traj_label, const char *traj_sha
         if (!a->quiet)
             rr_cli_progress_finish(&prog, (double)res.done);
         char hint[4096];
-        resume_hint(a, hint, sizeof hint);
+        rr_cli_resume_hint(a->is_run ? "run" : "render", a->argc, a->argv, hint, sizeof hint);
         fprintf(stderr, "rollreplay: interrupted after %ld/%ld frames; resume with: %s\n", res.done,
                 res.last - res.first + 1, hint);
-        return stop_signal == SIGTERM ? 143 : 130;
+        return rr_cli_stop_status();
     }
     if (st) {
         rr_cli_error(res.what, st, &d);
@@ -656,7 +623,7 @@ int cmd_render(int argc, char **argv) {
         return rc;
     rr_diag d;
     rr_diag_clear(&d);
-    catch_signals();
+    rr_cli_catch_signals();
     rr_scene *sc = NULL;
     const char *scene_name = "";
     char scene_sha[65] = "", scene_inputs[65] = "";
@@ -739,7 +706,7 @@ int cmd_run(int argc, char **argv) {
     int rc = parse_args(argc, argv, 1, &a);
     if (rc >= 0)
         return rc;
-    catch_signals();
+    rr_cli_catch_signals();
     rr_diag d;
     rr_diag_clear(&d);
     rr_scene *sc = calloc(1, sizeof *sc);

@@ -3,9 +3,11 @@
  * temp that cannot be hijacked), mkdir -p and SHA-256 of input files (nettle). On any failure the
  * destination is left as it was. */
 #define _DEFAULT_SOURCE /* getentropy */
+#include <ctype.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/types.h>
@@ -67,7 +69,8 @@ int rr_wfile_open(rr_wfile *w, const char *path, int flags, rr_diag *d) {
     for (int tries = 0; tries < 16; tries++) {
         unsigned long long r = random_bits();
         /* path < 984 bytes: the name always fits */
-        snprintf(w->tmp, sizeof w->tmp, "%.*s.%s.%016llx.tmp", (int)(base - path), path, base, r);
+        snprintf(w->tmp, sizeof w->tmp, "%.*s.%s.%ld.%016llx.tmp", (int)(base - path), path, base,
+                 (long)getpid(), r);
         w->fd = open(w->tmp, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
         if (w->fd >= 0 || errno != EEXIST)
             break;
@@ -90,6 +93,35 @@ int rr_wfile_open(rr_wfile *w, const char *path, int flags, rr_diag *d) {
         return RR_ENOMEM;
     }
     return RR_OK;
+}
+
+int rr_wfile_temp_parse(const char *e, char *name, size_t n, long *pid) {
+    /* ".<name>.<pid>.<16 hex>.tmp" */
+    size_t len = strlen(e);
+    if (len < 1 + 1 + 1 + 1 + 1 + 16 + 4 || e[0] != '.' || strcmp(e + len - 4, ".tmp"))
+        return 0;
+    const char *hex = e + len - 4 - 16;
+    for (int i = 0; i < 16; i++)
+        if (!isxdigit((unsigned char)hex[i]) || isupper((unsigned char)hex[i]))
+            return 0;
+    if (hex[-1] != '.')
+        return 0;
+    const char *p = hex - 2; /* last digit of the pid */
+    while (p > e && isdigit((unsigned char)*p))
+        p--;
+    if (*p != '.' || p == hex - 2 || p <= e + 1)
+        return 0;
+    char *end;
+    long v = strtol(p + 1, &end, 10);
+    if (end != hex - 1 || v <= 0)
+        return 0;
+    size_t nl = (size_t)(p - (e + 1));
+    if (nl >= n)
+        return 0;
+    memcpy(name, e + 1, nl);
+    name[nl] = '\0';
+    *pid = v;
+    return 1;
 }
 
 void rr_wfile_abort(rr_wfile *w) {

@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <json-c/json.h>
 
@@ -240,57 +241,8 @@ int rr_replay_grid(const char *const *run_paths, const char *const *labels_in, i
         st = RR_ENOMEM;
         goto done;
     }
-    rr_replay_seq_spec spec = {count, 0, count - 1, NULL};
-    if ((st = rr_replay_seq_open(&seq, outdir, gl.width, gl.height, &spec, o, NULL, NULL, d)))
-        FAIL(st == RR_EEXIST ? NULL : "cannot write the frames");
-    snprintf(res->frame_dir, sizeof res->frame_dir, "%s",
-             o->png ? rr_replay_seq_frame_dir(seq) : outdir);
-    for (long j = 0; j < count; j++) {
-        double t = rr_replay_frame_time(t0, t1, o->fps, o->slowmo, j);
-        double *row = csv + (size_t)j * (size_t)(1 + 5 * n);
-        row[0] = t;
-        for (int k = 0; k < n; k++) {
-            grid_run *g = &runs[k];
-            rr_view_frame(&g->view, t, g->frame);
-            rr_view_camera(&g->view, g->frame, o->camera, &cam);
-            if ((st = rr_render_frame(r, g->frame, &g->tile, NULL)))
-                FAIL("render");
-#ifdef RR_RENDER_HAVE_HUD
-            if (hud) {
-                rr_hud_input in;
-                rr_render_hud_input(r, &g->view, g->frame, NULL, &in);
-                if (!o->independent_scales) {
-                    in.scale_phi_max = sc_phi;
-                    in.scale_rcf_lo = isfinite(sc_lo) ? sc_lo : NAN;
-                    in.scale_rcf_hi = isfinite(sc_hi) ? sc_hi : NAN;
-                }
-                if ((st = rr_hud_draw(hud, &in, &g->tile)))
-                    FAIL("HUD");
-            }
-#endif
-            double *q = row + 1 + 5 * k;
-            q[0] = g->frame->t;
-            q[1] = g->frame->phi;
-            q[2] = g->frame->ay;
-            q[3] = g->frame->rcf;
-            q[4] = g->frame->state;
-        }
-        rr_image *img = rr_replay_seq_acquire(seq);
-        if ((st = rr_grid_compose(grid, tiles, labels, t, t0, t1, img)))
-            FAIL("grid");
-        if ((st = rr_replay_seq_submit(seq, j, d)))
-            FAIL("cannot write a frame");
-    }
-    rr_replay_seq_stats ss;
-    if ((st = rr_replay_seq_finish(seq, &ss, d)))
-        FAIL("cannot write the frames");
-    res->wall_s = ss.wall_s;
-
-    char path[1200];
-    csv_job cj = {csv, count, n, o->fps};
-    snprintf(path, sizeof path, "%.1100s/frames.csv", outdir);
-    if ((st = rr_write_atomic(path, write_csv, &cj, d)))
-        FAIL("cannot write frames.csv");
+    /* grid.json's content, known before the first frame: the journal's description (a resumed
+     * grid must be the same grid: same runs, labels, sizes and times) */
     root = json_object_new_object();
     json_object_object_add(root, "format", json_object_new_int(1));
     json_object_object_add(root, "program", json_object_new_string("rollreplay"));
@@ -325,7 +277,119 @@ int rr_replay_grid(const char *const *run_paths, const char *const *labels_in, i
         json_object_array_add(arr, jr);
     }
     json_object_object_add(root, "runs", arr);
+    json_object_object_add(
+        root, "scales", json_object_new_string(o->independent_scales ? "independent" : "shared"));
+    json_object_object_add(root, "msaa", json_object_new_int(o->msaa));
+    json_object_object_add(root, "shadows", json_object_new_boolean(o->shadows));
+    json_object_object_add(root, "hud", json_object_new_boolean(o->hud));
+    json_object_object_add(root, "camera", json_object_new_string(rr_camera_name(o->camera)));
     snprintf(res->json_path, sizeof res->json_path, "%.1080s/grid.json", outdir);
+    rr_replay_seq_spec spec = {count, 0, count - 1,
+                               json_object_to_json_string_ext(root, JSON_C_TO_STRING_PLAIN)};
+    if ((st = rr_replay_seq_open(&seq, outdir, gl.width, gl.height, &spec, o, NULL, NULL, d)))
+        FAIL(st == RR_EEXIST || st == RR_EINVAL ? NULL : "cannot write the frames");
+    snprintf(res->frame_dir, sizeof res->frame_dir, "%s",
+             o->png ? rr_replay_seq_frame_dir(seq) : outdir);
+    res->reused = rr_replay_seq_reused(seq);
+    res->redrawn = rr_replay_seq_redrawn(seq);
+    if (o->png) {
+        /* until the last frame: what is being drawn, not complete */
+        json_object_object_add(root, "complete", json_object_new_boolean(0));
+        json_object_object_add(root, "done", json_object_new_int64(rr_replay_seq_done(seq)));
+        if ((st = rr_write_atomic(res->json_path, write_json, root, d)))
+            FAIL("cannot write grid.json");
+    }
+    for (long j = 0; j < count; j++) {
+        if (o->stop && *o->stop)
+            break;
+        double t = rr_replay_frame_time(t0, t1, o->fps, o->slowmo, j);
+        double *row = csv + (size_t)j * (size_t)(1 + 5 * n);
+        row[0] = t;
+        const int keep = rr_replay_seq_have(seq, j);
+        for (int k = 0; k < n; k++) {
+            grid_run *g = &runs[k];
+            rr_view_frame(&g->view, t, g->frame);
+            if (keep) { /* recorded as drawn: only its frames.csv row is needed */
+                double *q = row + 1 + 5 * k;
+                q[0] = g->frame->t;
+                q[1] = g->frame->phi;
+                q[2] = g->frame->ay;
+                q[3] = g->frame->rcf;
+                q[4] = g->frame->state;
+                continue;
+            }
+            rr_view_camera(&g->view, g->frame, o->camera, &cam);
+            if ((st = rr_render_frame(r, g->frame, &g->tile, NULL)))
+                FAIL("render");
+#ifdef RR_RENDER_HAVE_HUD
+            if (hud) {
+                rr_hud_input in;
+                rr_render_hud_input(r, &g->view, g->frame, NULL, &in);
+                if (!o->independent_scales) {
+                    in.scale_phi_max = sc_phi;
+                    in.scale_rcf_lo = isfinite(sc_lo) ? sc_lo : NAN;
+                    in.scale_rcf_hi = isfinite(sc_hi) ? sc_hi : NAN;
+                }
+                if ((st = rr_hud_draw(hud, &in, &g->tile)))
+                    FAIL("HUD");
+            }
+#endif
+            double *q = row + 1 + 5 * k;
+            q[0] = g->frame->t;
+            q[1] = g->frame->phi;
+            q[2] = g->frame->ay;
+            q[3] = g->frame->rcf;
+            q[4] = g->frame->state;
+        }
+        if (keep) {
+            if ((st = rr_replay_seq_keep(seq, j, d)))
+                FAIL("cannot read a kept frame");
+            continue;
+        }
+        rr_image *img = rr_replay_seq_acquire(seq);
+        if ((st = rr_grid_compose(grid, tiles, labels, t, t0, t1, img)))
+            FAIL("grid");
+        if ((st = rr_replay_seq_submit(seq, j, d))) {
+            if (o->stop && *o->stop)
+                break; /* ffmpeg got the signal too */
+            FAIL("cannot write a frame");
+        }
+    }
+    rr_replay_seq_stats ss;
+    memset(&ss, 0, sizeof ss);
+    if (!(o->stop && *o->stop)) {
+        st = rr_replay_seq_finish(seq, &ss, d);
+        if (st && !(o->stop && *o->stop))
+            FAIL("cannot write the frames");
+        if (!st && o->stop && *o->stop && o->video)
+            unlink(o->video); /* stopped while ffmpeg finished: the video goes with the rest */
+    }
+    if (o->stop && *o->stop) {
+        /* interrupted: the frame being written is finished and recorded, ffmpeg stopped, this
+         * process's temporaries removed; grid.json says how far it got */
+        rr_replay_seq_stop(seq);
+        res->done = rr_replay_seq_done(seq);
+        res->interrupted = 1;
+        if (o->png) {
+            json_object_object_add(root, "done", json_object_new_int64(res->done));
+            rr_write_atomic(res->json_path, write_json, root, NULL);
+        }
+        rr_diag_set(d, NULL, 0, NULL, NULL, NULL, "interrupted after %ld/%ld frames", res->done,
+                    count);
+        st = RR_EINTERRUPTED;
+        res->what = NULL;
+        goto done;
+    }
+    res->done = rr_replay_seq_done(seq);
+    res->wall_s = ss.wall_s;
+
+    char path[1200];
+    csv_job cj = {csv, count, n, o->fps};
+    snprintf(path, sizeof path, "%.1100s/frames.csv", outdir);
+    if ((st = rr_write_atomic(path, write_csv, &cj, d)))
+        FAIL("cannot write frames.csv");
+    json_object_object_add(root, "complete", json_object_new_boolean(1));
+    json_object_object_add(root, "done", json_object_new_int64(count));
     if ((st = rr_write_atomic(res->json_path, write_json, root, d)))
         FAIL("cannot write grid.json");
     st = RR_OK;

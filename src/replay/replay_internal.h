@@ -38,8 +38,9 @@ int rj_log_append(int fd, long j, long long size, const char *sha);
 /* Size and SHA-256 of a file. Returns RR_OK, RR_ENOTFOUND or RR_EIO. */
 int rj_file_hash(const char *path, long long *size, char sha[65], rr_diag *d);
 
-/* Removes "NAME.tmp.PID" files in dir whose NAME satisfies keep(NAME, user) and whose PID is
- * not a live process (or, with any_pid, whatever the PID). Returns the number removed. */
+/* Removes the temporaries of NAME (rr_wfile_temp_parse, or an older "NAME.tmp.PID") in dir whose
+ * NAME satisfies keep(NAME, user) and whose PID is not a live process (or, with any_pid, whatever
+ * the PID). Returns the number removed. */
 typedef int (*rj_match_fn)(const char *name, void *user);
 int rj_remove_temps(const char *dir, rj_match_fn match, void *user, int any_pid);
 

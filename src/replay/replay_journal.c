@@ -91,8 +91,11 @@ int rj_log_read(const char *path, long a, long b, rj_rec *recs, rr_diag *d) {
     return RR_OK;
 }
 
-/* "NAME.tmp.PID": NAME into name, PID; 0 if it is not such a name */
+/* a temporary: rr_wfile's (".NAME.PID.HEX.tmp"), or the older "NAME.tmp.PID" of an earlier
+ * version's directory */
 static int temp_name(const char *s, char *name, size_t n, long *pid) {
+    if (rr_wfile_temp_parse(s, name, n, pid))
+        return 1;
     const char *t = strstr(s, ".tmp.");
     if (!t)
         return 0;

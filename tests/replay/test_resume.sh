@@ -10,8 +10,9 @@
 #     the first lives (held with SIGSTOP); after the kill the lock is free and --resume gives
 #     the reference's bytes
 #   a truncated and a flipped-byte frame are found and drawn again
-#   a changed scene file, changed --set overrides and a changed trajectory are refused, naming
-#     what changed
+#   a changed scene file, changed --set overrides, a changed tyre file under the same scene file
+#     and a changed trajectory are refused, naming what changed
+#   a grid interrupted by SIGINT and resumed gives the bytes of an uninterrupted grid
 # usage: test_resume.sh ROLLREPLAY_BINARY   (run from the source root)
 set -u
 RR="$1"
@@ -51,7 +52,8 @@ same_as_ref() { # DIR, what: frames, frames.csv and frames.json byte for byte ("
 }
 no_temps() { # DIR...
     local left
-    left=$(find "$@" -name '*.tmp.*' 2>/dev/null)
+    # the safe-write temporaries (.NAME.<hex>.tmp) and the older NAME.tmp.<pid>
+    left=$(find "$@" \( -name '*.tmp.*' -o -name '*.tmp' \) 2>/dev/null)
     [ -z "$left" ] && ok "no temporary files left" || bad "temporaries left: $left"
 }
 records() { cat "$1"/journal/*.log 2>/dev/null | wc -l; }
@@ -181,6 +183,43 @@ sed -i 's/^description: .*/description: "changed"/' "$tmp/scene.yaml"
     2>"$tmp/scene.err"
 [ $? -eq 2 ] && grep -q 'scene_sha256' "$tmp/scene.err" && ok "changed scene file refused" ||
     { bad "changed scene"; cat "$tmp/scene.err"; }
+
+# a grid: SIGINT mid-run (held with SIGSTOP at 3 records, so it cannot finish first), then the
+# printed --resume gives the bytes of an uninterrupted grid
+G=(--cols 2 --size 160x96 --fps 30 --time 0:2)
+"$RR" simulate scenes/fishhook_suv.yaml -o "$tmp/sim2" --quiet --set simulation.duration_s=2.5 &&
+    "$RR" grid "$tmp/sim" "$tmp/sim2" -o "$tmp/gref" "${G[@]}" --quiet || bad "reference grid"
+g="$tmp/grid"
+mkdir -p "$g"
+"$RR" grid "$tmp/sim" "$tmp/sim2" -o "$g" "${G[@]}" --video "$g/g.mp4" 2>"$tmp/grid.err" >/dev/null &
+p=$!
+pids="$pids $p"
+wait_for "[ \$(records '$g') -ge 3 ]" 600 || bad "grid: no progress"
+kill -STOP "$p"
+kill -INT "$p"
+kill -CONT "$p"
+wait "$p"
+st=$?
+[ "$st" -eq 130 ] && grep -Eq 'interrupted after [0-9]+/61 frames; resume with: rollreplay grid .* --resume' \
+    "$tmp/grid.err" && ok "grid: SIGINT exits 130 with the resume command" ||
+    { bad "grid: SIGINT status $st"; cat "$tmp/grid.err"; }
+no_temps "$g"
+[ ! -e "$g/g.mp4" ] && grep -q '"complete": false' "$g/grid.json" &&
+    ok "grid: no half-made video, grid.json complete: false" || bad "grid: video or grid.json"
+cmd=$(sed -n 's/.*resume with: rollreplay //p' "$tmp/grid.err")
+# shellcheck disable=SC2086
+"$RR" $cmd --quiet && ok "grid: --resume" || bad "grid: --resume failed"
+if diff -q <(cd "$tmp/gref/frames" && sha256sum ./*) <(cd "$g/frames" && sha256sum ./*) >/dev/null &&
+    cmp -s "$tmp/gref/frames.csv" "$g/frames.csv" &&
+    diff -q <(grep -v '"video"' "$tmp/gref/grid.json") <(grep -v '"video"' "$g/grid.json") >/dev/null; then
+    ok "grid resumed: frames, frames.csv, grid.json identical to the uninterrupted grid"
+else
+    bad "grid resumed differs from the uninterrupted grid"
+fi
+[ "$(frames_decoded "$g/g.mp4")" = 61 ] && ok "grid: video of 61 decoded frames" || bad "grid video"
+"$RR" grid "$tmp/sim" "$tmp/sim2" -o "$g" "${G[@]}" --labels a,b --resume --quiet 2>"$tmp/grid2.err"
+[ $? -eq 2 ] && grep -q 'other settings: runs' "$tmp/grid2.err" && ok "grid: other labels refused on --resume" ||
+    { bad "grid: changed labels"; cat "$tmp/grid2.err"; }
 
 [ "$fail" -eq 0 ] && echo "PASS" || echo "FAILED"
 exit "$fail"
