@@ -120,8 +120,7 @@ void rr_keyframe_caption(const rr_keyframe *k, char *line1, size_t n1, char *lin
     char gap[48] = "";
     /* the first lift is the instant the wheel's load reaches zero: its gap is still 0 mm, so it
      * says "lift-off" rather than "gap 0 mm" */
-    if ((k->kind == RR_KEY_FIRST_LIFT || k->kind == RR_KEY_TWO_WHEEL_LIFT) && !isnan(k->gap))
-    {
+    if ((k->kind == RR_KEY_FIRST_LIFT || k->kind == RR_KEY_TWO_WHEEL_LIFT) && !isnan(k->gap)) {
         if (fabs(k->gap) < 0.5e-3)
             snprintf(gap, sizeof gap, "  lift-off");
         else
