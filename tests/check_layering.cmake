@@ -14,6 +14,11 @@
 #    src/io builds two targets (src/io/targets.cmake): its rr_scene files are checked as module
 #    "scene" (may see the simulator), the others as "io" (the trajectory contract only), so
 #    rr_io, and compare and plot above it, never include rr_sim.h.
+# 5. One home for the monotonic clock: only src/common/clock.c reads CLOCK_MONOTONIC (everyone
+#    else calls rr_clock_s / rr_clock_ms), so timing code cannot drift into copies again.
+# 6. libfyaml never reads a file itself (fy_document_build_from_file, fy_parser_set_input_file):
+#    YAML is read as text that rr_text_check passed (its directive scanner spins for ever on a
+#    '%' line with a byte that is not UTF-8): rr_text_load first, in src/io through io_yaml.c.
 cmake_minimum_required(VERSION 3.20)
 set(gl_re "(GL/|GLES|osmesa|EGL/|assimp/)")
 set(pure_re "(png|libpng|libfyaml|yaml|json|csv\\.h|cairo|fontconfig|nettle)")
@@ -146,6 +151,23 @@ foreach(f ${pub})
   endif()
   check_file(${f} ${om})
   math(EXPR n "${n} + 1")
+endforeach()
+
+file(GLOB_RECURSE csrc ${ROOT}/src/*.c)
+foreach(f ${csrc})
+  if(f MATCHES "/src/common/clock\\.c$")
+    continue()
+  endif()
+  file(STRINGS ${f} mono REGEX "CLOCK_MONOTONIC")
+  if(mono)
+    message(SEND_ERROR "${f}: reads CLOCK_MONOTONIC itself; call rr_clock_s (rr_common.h)")
+    set(bad 1)
+  endif()
+  file(STRINGS ${f} fyfile REGEX "fy_document_build_from_file|fy_parser_set_input_file")
+  if(fyfile)
+    message(SEND_ERROR "${f}: libfyaml reads a file unchecked; load the text (rr_text_load) first")
+    set(bad 1)
+  endif()
 endforeach()
 
 if(n LESS 60)

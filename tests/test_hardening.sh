@@ -45,6 +45,12 @@ printf 't,phi\n0,0\n1,0.1\n' >"$tmp/imp.csv"
 check "import map with a non-UTF-8 directive" 2 "$RR" render "$tmp/imp.csv" -o "$tmp/im" \
     --map tests/data/bad/scenes/directive_not_utf8.yaml
 expect_err "directive_not_utf8.yaml:1: expected UTF-8 text, got a byte that is not UTF-8 \(byte 0xFF\) at column 2"
+# and as a figure spec or a scene standing for its run (plot reads YAML as checked text too)
+printf '%%\xff\nfigures: []\n' >"$tmp/spec.yaml"
+check "figure spec with a non-UTF-8 directive" 2 "$RR" figures "$tmp/spec.yaml" -o "$tmp/fig"
+expect_err "spec.yaml:1: expected UTF-8 text, got a byte that is not UTF-8 \(byte 0xFF\) at column 2"
+check "figures of a scene with a non-UTF-8 directive" 2 "$RR" figures tests/data/bad/scenes/directive_not_utf8.yaml -o "$tmp/fig"
+expect_err "run not found"
 
 # junk after a --set value is an error, and libfyaml's raw lines are never printed
 check "--set list with junk" 2 "$RR" simulate "$SCENE" -o "$tmp/j" $SHORT \

@@ -17,6 +17,7 @@
 
 #include "plot_internal.h"
 #include "rollreplay/rr_io.h"
+#include "rollreplay/rr_parse.h"
 #include "rollreplay/rr_plot.h"
 
 void rr_plot_set_init(rr_plot_set *s) {
@@ -71,17 +72,25 @@ static void scene_name(const char *path, char *out, size_t n) {
     const char *slash = strrchr(path, '/'), *stem = slash ? slash + 1 : path;
     const char *dot = strrchr(stem, '.');
     snprintf(out, n, "%.*s", dot ? (int)(dot - stem) : (int)strlen(stem), stem);
+    /* checked text only (libfyaml must never see a '%' line with a byte that is not UTF-8) */
+    char *text = NULL;
+    size_t len = 0;
+    if (rr_text_load(path, RR_TEXT_MAX_BYTES, &text, &len, NULL) != RR_OK)
+        return;
     struct fy_parse_cfg cfg = {0};
     cfg.flags = FYPCF_QUIET;
-    struct fy_document *doc = fy_document_build_from_file(&cfg, path);
-    if (!doc)
+    struct fy_document *doc = fy_document_build_from_string(&cfg, text, len);
+    if (!doc) {
+        free(text);
         return;
+    }
     struct fy_node *nm =
         fy_node_by_path(fy_document_root(doc), "/name", (size_t)-1, FYNWF_DONT_FOLLOW);
     const char *v = nm && fy_node_get_type(nm) == FYNT_SCALAR ? fy_node_get_scalar0(nm) : NULL;
     if (v && v[0])
         snprintf(out, n, "%s", v);
     fy_document_destroy(doc);
+    free(text);
 }
 
 int rr_plot_set_add_run(rr_plot_set *s, const char *id, const char *path, const char *label,

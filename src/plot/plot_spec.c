@@ -12,6 +12,7 @@
 #include <libfyaml.h>
 
 #include "plot_internal.h"
+#include "rollreplay/rr_parse.h"
 #include "rollreplay/rr_plot.h"
 
 typedef struct ctx {
@@ -679,6 +680,13 @@ int rr_plot_set_load(const char *path, rr_plot_set *s, rr_diag *d) {
         return RR_ENOTFOUND;
     }
     fclose(probe);
+    /* checked text only: libfyaml's directive scanner spins for ever on a '%' line with a byte
+     * that is not UTF-8 (the two-byte file '%\xff' hung `figures` before) */
+    char *text = NULL;
+    size_t len = 0;
+    int tst = rr_text_load(path, RR_TEXT_MAX_BYTES, &text, &len, d);
+    if (tst != RR_OK)
+        return tst;
     struct fy_diag_cfg dc;
     fy_diag_cfg_default(&dc);
     dc.fp = NULL;
@@ -690,16 +698,17 @@ int rr_plot_set_load(const char *path, rr_plot_set *s, rr_diag *d) {
     struct fy_parse_cfg cfg = {0};
     cfg.flags = FYPCF_QUIET | FYPCF_COLLECT_DIAG;
     cfg.diag = diag;
-    struct fy_document *doc = fy_document_build_from_file(&cfg, path);
+    struct fy_document *doc = fy_document_build_from_string(&cfg, text, len);
     int rc;
     if (!doc) {
         syntax_error(&c, diag);
         rc = RR_EPARSE;
     } else {
         rc = parse_root(&c, s, fy_document_root(doc));
-        fy_document_destroy(doc);
+        fy_document_destroy(doc); /* before the text it points into */
     }
     if (diag)
         fy_diag_destroy(diag);
+    free(text);
     return rc;
 }

@@ -125,12 +125,6 @@ static void child_main(int rfd, int efd, const char *path, const char *what,
     _exit(0);
 }
 
-static double now_s(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 /* the last non-empty line of the child's stderr, without control characters */
 static void last_line(const char *buf, size_t n, char *out, size_t on) {
     while (n > 0 && (buf[n - 1] == '\n' || buf[n - 1] == '\r' || buf[n - 1] == ' '))
@@ -273,10 +267,10 @@ int render_mesh_import(const char *path, const char *what, const rr_mesh_opts *m
     char err[4096];
     size_t en = 0;
     int over = 0, timed_out = 0, st = RR_OK;
-    double deadline = now_s() + wall_s;
+    double deadline = rr_clock_s() + wall_s;
     struct pollfd pf[2] = {{rp[0], POLLIN, 0}, {ep[0], POLLIN, 0}};
     while (pf[0].fd >= 0 || pf[1].fd >= 0) {
-        double left = deadline - now_s();
+        double left = deadline - rr_clock_s();
         if (left <= 0) {
             timed_out = 1;
             break;

@@ -27,12 +27,6 @@
 #include "rollreplay/rr_sweep.h"
 #include "sweep_internal.h"
 
-static double now_s(void) {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 /* ---------------------------------------------------------------- a pool of workers */
 typedef struct pool pool;
 typedef int (*job_fn)(pool *p, int worker, int item);
@@ -542,7 +536,7 @@ int rr_sweep_run(rr_sweep *sw, const rr_sweep_opts *o, rr_sweep_stats *stats, rr
     RR_ASSERT(sw && o && o->dir && o->jobs >= 1);
     RR_ASSERT(sw->hashed);
     rr_diag_clear(d);
-    double t0 = now_s();
+    double t0 = rr_clock_s();
     rr_sweep_stats local;
     rr_sweep_stats *s = stats ? stats : &local;
     memset(s, 0, sizeof *s);
@@ -626,6 +620,6 @@ int rr_sweep_run(rr_sweep *sw, const rr_sweep_opts *o, rr_sweep_stats *stats, rr
         s->n_non_finite = rc.n_nonfinite;
         s->n_error = rc.n_error;
     }
-    s->wall_s = now_s() - t0;
+    s->wall_s = rr_clock_s() - t0;
     return st;
 }
