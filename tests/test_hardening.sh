@@ -7,6 +7,7 @@ set -u
 RR="$1"
 case "$RR" in /*) ;; *) RR="$PWD/$RR" ;; esac
 tmp=$(mktemp -d)
+mkdir -p "$tmp/tiny"
 trap 'rm -rf "$tmp"' EXIT
 fail=0
 check() { # description, then the command's status must be $2 (10 s limit: a hang is status 124)
@@ -123,6 +124,42 @@ if [ -e "$tmp/cwd/trajectory.csv" ] || [ ! -e "$tmp/cwd/out/__/trajectory.csv" ]
     echo "FAIL: ...yaml wrote outside out/:"; find "$tmp/cwd" | head; fail=1
 else
     echo "ok   ...yaml stays inside out/ (out/__)"
+fi
+
+# messages name the failing input: a .tir value out of range names the tyre file, line and key
+# (not the scene's all-zero state at t = 0); a wheel too light for the step, and a tolerance
+# below what a double holds, get their own words; --set is named as the source of a value
+sed 's/^FNOMIN *=.*/FNOMIN = 1e308/' assets/tyres/mf_185_80R14.tir > "$tmp/fnomin.tir"
+check "FNOMIN = 1e308" 2 "$RR" simulate "$SCENE" -o "$tmp/m" --quiet --set "tyre.file=$tmp/fnomin.tir"
+expect_err "fnomin.tir:[0-9]+: FNOMIN: expected a nominal load in \(0, 1e6\] N, got 1e\+308"
+refute_err "non-finite state|x=0 y=0"
+check "mu = 1e-9" 2 "$RR" simulate "$SCENE" -o "$tmp/m" --quiet --set vehicle.mu=1e-9
+expect_err "^rollreplay: --set: vehicle.mu: expected an unsprung mass of at least 0.5[0-9]* kg at dt_s = 0.001 s"
+expect_err "needs \|lambda\| dt <= 2.5 for RK4"
+check "dt too large for the wheels" 2 "$RR" simulate "$SCENE" -o "$tmp/m" --quiet \
+    --set simulation.dt_s=0.05 --set simulation.output_dt_s=0.05
+expect_err "^rollreplay: --set: simulation.dt_s: expected an unsprung mass of at least [0-9.]+ kg at dt_s = 0.05 s \(or dt_s <= 0.03[0-9]* s\)"
+check "rtol = 1e-300" 2 "$RR" simulate "$SCENE" -o "$tmp/m" --quiet --set simulation.integrator=dopri5 \
+    --set simulation.rtol=1e-300
+expect_err "^rollreplay: --set: simulation.rtol: expected a finite number >= 1e-14 and < 1, got 1e-300"
+check "cs_scale = 0 (docs and simulator agree: > 0)" 2 "$RR" simulate "$SCENE" -o "$tmp/m" --quiet \
+    --set vehicle.cs_scale=0
+expect_err "^rollreplay: --set: vehicle.cs_scale: expected a finite number > 0, got 0"
+grep -q '| `vehicle.cs_scale` | number |  | > 0 |' docs/scene-format.md &&
+    grep -q '| `maneuver.cycles` | integer |  | >= 1, <= 64 |' docs/scene-format.md &&
+    echo "ok   docs/scene-format.md: cs_scale > 0, cycles 1..64 (from the one table)" ||
+    { echo "FAIL: docs/scene-format.md limits"; fail=1; }
+[ -e "$tmp/m" ] && { echo "FAIL: a refused scene wrote $tmp/m"; fail=1; }
+
+# a full disk reads "No space left on device" (test_safe_write does /dev/full): a 64 KiB tmpfs,
+# in a private mount namespace where the system allows one, as the output directory
+if unshare -r -m true 2>/dev/null; then
+    check "full disk: a 64 KiB tmpfs" 2 unshare -r -m sh -c \
+        "mount -t tmpfs -o size=64k tmpfs '$tmp/tiny' && exec '$RR' simulate '$SCENE' -o '$tmp/tiny/run' --quiet"
+    expect_err "No space left on device"
+    refute_err "[Ii]nput/output error"
+else
+    echo "skip full disk on a tmpfs: no private mount namespace here"
 fi
 
 # every output is refused if it exists, unless --force or --resume: frames.json, frames.csv,

@@ -170,7 +170,7 @@ run 0 "$RR" sweep "$tmp/ty.yaml" -o "$tmp/tyo" --resume
 cat >"$tmp/nf.yaml" <<EOF
 base: $base
 vary:
-  vehicle.mu: [42, 0.5] # 0.5 kg wheels: wheel hop far too fast for the 2 ms step
+  tyre.scaling.LMUY: [1, 1e300] # a friction scale of 1e300: the forces overflow once it steers
 EOF
 run 0 "$RR" sweep "$tmp/nf.yaml" -o "$tmp/nf"
 python3 - "$tmp/nf/results.csv" <<'EOF' && ok "non-finite case: status non_finite with its time, the other ok" || bad "non-finite row: $(cat "$tmp/nf/results.csv")"
@@ -181,6 +181,17 @@ assert a['status'] == 'ok', a
 assert b['status'] == 'non_finite', b
 assert 0 < float(b['t_end_s']) < 2.5 and 'non-finite state at t' in b['message'], b
 EOF
+
+# ---- a wheel too light for the step is refused before any case runs, naming the sweep line
+cat >"$tmp/light.yaml" <<EOF
+base: $base
+vary:
+  vehicle.mu: [42, 0.5] # 0.5 kg wheels: wheel hop far too fast for the 2 ms step
+EOF
+"$RR" sweep "$tmp/light.yaml" -o "$tmp/light" >"$tmp/out" 2>&1
+[ $? -eq 2 ] && grep -q 'light.yaml:3: vehicle.mu: expected an unsprung mass of at least' "$tmp/out" &&
+    ok "too light a wheel for the step: refused up front at its sweep line" ||
+    bad "light wheel: $(cat "$tmp/out")"
 
 # ---- GNU parallel runs the shards
 if command -v parallel >/dev/null; then

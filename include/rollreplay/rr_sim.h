@@ -46,8 +46,21 @@ typedef struct rr_vehicle {
 /* Fills the paper's Table A1 vehicle (SPEC 2), tyres left empty (tyre[].FNOMIN = 0) and
  * tyre_radius 0 (to be taken from the tyre file). */
 void rr_vehicle_default(rr_vehicle *veh);
-/* Checks physical validity (positive masses, inertias, lengths; finite values). Returns RR_OK or
- * RR_ERANGE with d->key naming the field. Nullable: d. */
+/* The one table of vehicle limits (sim_vehicle.c): each double field (n of them: 1, or 4 per
+ * wheel) must be finite and, by kind, > 0 or >= 0. rr_vehicle_check applies it; the scene
+ * loader's vehicle.* ranges and docs/scene-format.md come from it. */
+typedef enum rr_vlim_kind { RR_VLIM_POS = 0, RR_VLIM_NONNEG = 1, RR_VLIM_FINITE = 2 } rr_vlim_kind;
+typedef struct rr_vehicle_limit {
+    const char *name; /* field name = scene key without "vehicle." */
+    size_t off;       /* offsetof(rr_vehicle, field) */
+    int n;            /* doubles */
+    rr_vlim_kind kind;
+} rr_vehicle_limit;
+const rr_vehicle_limit *rr_vehicle_limits(int *n);
+/* The limit of a field by name, NULL if the table has none. */
+const rr_vehicle_limit *rr_vehicle_limit_find(const char *name);
+/* Checks physical validity by that table, then |Ixz| < sqrt(Ixx Izz). Returns RR_OK or
+ * RR_ERANGE with d->key naming the field ("mu[2]" for one wheel). Nullable: d. */
 int rr_vehicle_check(const rr_vehicle *veh, rr_diag *d);
 
 /* 3-DOF Segel parameters derived from a 9-DOF vehicle (paper Table A2). */
@@ -222,6 +235,14 @@ void rr_sim_opts_default(rr_sim_opts *o);
  * and the estimated bytes of the trajectory it fills (every channel, one double each, plus the
  * integrator's fixed part). Nullable: samples. */
 double rr_sim_memory_estimate(const rr_sim_opts *o, long long *samples);
+
+/* The step a fixed-step (RK4) run needs before it starts: each wheel's vertical mode (unsprung
+ * mass mu on spring ks * ks_scale + kt and damper cs * cs_scale) has an eigenvalue |lambda| that
+ * RK4 follows only while |lambda| dt <= 2.5 (its stability bound is 2.78); a lighter wheel or a
+ * larger dt diverges in the first steps (mu = 1e-9 kg "rolled over" at t = 0.001 s). 9-DOF with
+ * free unsprung masses and RK4 only. Returns RR_OK or RR_ERANGE with d->key "mu" (or "dt"),
+ * the smallest mass / largest step that would do and the mode's numbers. Nullable: d. */
+int rr_sim_check_step(const rr_model *m, const rr_sim_opts *o, rr_diag *d);
 
 /* Advances st by h with classic RK4 at constant input over each stage's own time (the maneuver is
  * evaluated at every stage time). All or nothing: on RR_ENONFINITE st is unchanged. */

@@ -58,6 +58,7 @@ static const rr_kenum e_munits[] = {{"m", 0}, {"mm", 0}, {"cm", 0}, {"in", 0}, {
 #define GT0 RR_KR_GT, 0, 0
 #define GE0 RR_KR_GE, 0, 0
 #define ANY RR_KR_NONE, 0, 0
+#define SIM RR_KR_NONE, 0, 0 /* the simulator's vehicle limits (key_range) */
 
 static const rr_scene_key keys[] = {
     /* top level */
@@ -77,41 +78,41 @@ static const rr_scene_key keys[] = {
      "below may also be given in the scene's vehicle mapping, where it wins over the file."},
     {"vehicle.name", RR_KT_STR, V(name), SZ(model.veh.name), 0, ANY, NULL, "", "paper-table-a1",
      "Vehicle name."},
-    {"vehicle.ms", RR_KT_NUM, V(ms), 0, 1, GT0, NULL, "kg", "1350", "Sprung mass."},
-    {"vehicle.mu", RR_KT_NUM4, V(mu), 0, 1, GT0, NULL, "kg", "42",
+    {"vehicle.ms", RR_KT_NUM, V(ms), 0, 1, SIM, NULL, "kg", "1350", "Sprung mass."},
+    {"vehicle.mu", RR_KT_NUM4, V(mu), 0, 1, SIM, NULL, "kg", "42",
      "Unsprung mass per wheel: a number or a list of 4 (LF, RF, LR, RR)."},
-    {"vehicle.Ixx", RR_KT_NUM, V(Ixx), 0, 1, GT0, NULL, "kg m^2", "380",
+    {"vehicle.Ixx", RR_KT_NUM, V(Ixx), 0, 1, SIM, NULL, "kg m^2", "380",
      "Sprung-mass roll inertia about its CG (Ixx_s)."},
-    {"vehicle.Iyy", RR_KT_NUM, V(Iyy), 0, 1, GT0, NULL, "kg m^2", "1000",
+    {"vehicle.Iyy", RR_KT_NUM, V(Iyy), 0, 1, SIM, NULL, "kg m^2", "1000",
      "Sprung-mass pitch inertia about its CG (Iyy_s)."},
-    {"vehicle.Izz", RR_KT_NUM, V(Izz), 0, 1, GT0, NULL, "kg m^2", "2240",
+    {"vehicle.Izz", RR_KT_NUM, V(Izz), 0, 1, SIM, NULL, "kg m^2", "2240",
      "Sprung-mass yaw inertia about its CG."},
-    {"vehicle.Ixz", RR_KT_NUM, V(Ixz), 0, 1, ANY, NULL, "kg m^2", "0",
+    {"vehicle.Ixz", RR_KT_NUM, V(Ixz), 0, 1, SIM, NULL, "kg m^2", "0",
      "Sprung-mass product of inertia."},
-    {"vehicle.Izz_u", RR_KT_NUM, V(Izz_u), 0, 1, GE0, NULL, "kg m^2", "1",
+    {"vehicle.Izz_u", RR_KT_NUM, V(Izz_u), 0, 1, SIM, NULL, "kg m^2", "1",
      "Yaw inertia of one unsprung mass about its own CG."},
-    {"vehicle.a", RR_KT_NUM, V(a), 0, 1, GT0, NULL, "m", "1.253", "Sprung CG to front axle."},
-    {"vehicle.b", RR_KT_NUM, V(b), 0, 1, GT0, NULL, "m", "1.508", "Sprung CG to rear axle."},
-    {"vehicle.tf", RR_KT_NUM, V(tf), 0, 1, GT0, NULL, "m", "0.75", "Half track, front."},
-    {"vehicle.tr", RR_KT_NUM, V(tr), 0, 1, GT0, NULL, "m", "0.75", "Half track, rear."},
-    {"vehicle.hs", RR_KT_NUM, V(hs), 0, 1, GE0, NULL, "m", "0.3",
+    {"vehicle.a", RR_KT_NUM, V(a), 0, 1, SIM, NULL, "m", "1.253", "Sprung CG to front axle."},
+    {"vehicle.b", RR_KT_NUM, V(b), 0, 1, SIM, NULL, "m", "1.508", "Sprung CG to rear axle."},
+    {"vehicle.tf", RR_KT_NUM, V(tf), 0, 1, SIM, NULL, "m", "0.75", "Half track, front."},
+    {"vehicle.tr", RR_KT_NUM, V(tr), 0, 1, SIM, NULL, "m", "0.75", "Half track, rear."},
+    {"vehicle.hs", RR_KT_NUM, V(hs), 0, 1, SIM, NULL, "m", "0.3",
      "Sprung CG height above the roll axis."},
-    {"vehicle.hra", RR_KT_NUM, V(hra), 0, 1, GE0, NULL, "m", "0.3",
+    {"vehicle.hra", RR_KT_NUM, V(hra), 0, 1, SIM, NULL, "m", "0.3",
      "Roll axis height above the ground."},
-    {"vehicle.ks", RR_KT_NUM4, V(ks), 0, 1, GT0, NULL, "N/m", "20000",
+    {"vehicle.ks", RR_KT_NUM4, V(ks), 0, 1, SIM, NULL, "N/m", "20000",
      "Suspension stiffness per wheel: a number or a list of 4."},
-    {"vehicle.cs", RR_KT_NUM4, V(cs), 0, 1, GE0, NULL, "N s/m", "1500",
+    {"vehicle.cs", RR_KT_NUM4, V(cs), 0, 1, SIM, NULL, "N s/m", "1500",
      "Suspension damping per wheel: a number or a list of 4."},
-    {"vehicle.ks_scale", RR_KT_NUM, V(ks_scale), 0, 1, GT0, NULL, "", "1",
+    {"vehicle.ks_scale", RR_KT_NUM, V(ks_scale), 0, 1, SIM, NULL, "", "1",
      "Multiplier on ks (paper section 4: 0.6, 1.0, 1.4)."},
-    {"vehicle.cs_scale", RR_KT_NUM, V(cs_scale), 0, 1, GE0, NULL, "", "1", "Multiplier on cs."},
+    {"vehicle.cs_scale", RR_KT_NUM, V(cs_scale), 0, 1, SIM, NULL, "", "1", "Multiplier on cs."},
     {"vehicle.kt", RR_KT_NUM, V(kt), 0, 1, GE0, NULL, "N/m", "200000",
      "Tyre vertical stiffness; wins over the .tir VERTICAL_STIFFNESS; 0 takes the .tir value."},
-    {"vehicle.steer_ratio", RR_KT_NUM, V(steer_ratio), 0, 1, GT0, NULL, "", "20",
+    {"vehicle.steer_ratio", RR_KT_NUM, V(steer_ratio), 0, 1, SIM, NULL, "", "20",
      "Hand-wheel angle / road-wheel angle."},
-    {"vehicle.c_delta_phi", RR_KT_NUM, V(c_delta_phi), 0, 1, ANY, NULL, "rad/rad", "0.07",
+    {"vehicle.c_delta_phi", RR_KT_NUM, V(c_delta_phi), 0, 1, SIM, NULL, "rad/rad", "0.07",
      "Rear roll steer: delta_r = c_delta_phi * phi."},
-    {"vehicle.c_gamma", RR_KT_NUM, V(c_gamma), 0, 1, ANY, NULL, "rad/rad", "0.8",
+    {"vehicle.c_gamma", RR_KT_NUM, V(c_gamma), 0, 1, SIM, NULL, "rad/rad", "0.8",
      "Roll camber: gamma = c_gamma * phi (road-referenced)."},
     {"vehicle.tyre_radius", RR_KT_NUM, V(tyre_radius), 0, 1, GE0, NULL, "m", "0",
      "Unloaded tyre radius; 0 takes UNLOADED_RADIUS from the front .tir."},
@@ -188,8 +189,10 @@ static const rr_scene_key keys[] = {
      NULL, "s", "0.01", "Trajectory sample interval; a whole multiple of dt_s for rk4."},
     {"simulation.integrator", RR_KT_ENUM, OFF(sim.integrator), 0, 0, ANY, e_int, "", "rk4",
      "Fixed-step RK4 or adaptive Dormand-Prince 5(4)."},
-    {"simulation.rtol", RR_KT_NUM, OFF(sim.rtol), 0, 1, RR_KR_GT | RR_KR_LT, 0, 1, NULL, "",
-     "1e-08", "DOPRI5 relative tolerance."},
+    {"simulation.rtol", RR_KT_NUM, OFF(sim.rtol), 0, 1, RR_KR_GE | RR_KR_LT, 1e-14, 1, NULL, "",
+     "1e-08",
+     "DOPRI5 relative tolerance. Below 1e-14 it asks for more digits than a double holds (about "
+     "16): the step size control can never meet it."},
     {"simulation.atol", RR_KT_NUM, OFF(sim.atol), 0, 1, GT0, NULL, "", "1e-10",
      "DOPRI5 absolute tolerance."},
     /* render */
@@ -775,17 +778,38 @@ static int parse_num(const scalar *s, double *out) {
     return RR_OK;
 }
 
+/* The range of a key. A vehicle key's comes from the simulator's one table of vehicle limits
+ * (rr_vehicle_limit_find, rr_sim.h), so the loader, rr_vehicle_check and docs/scene-format.md
+ * cannot disagree; only kt and tyre_radius keep the table's >= 0 here, their 0 meaning "from the
+ * front .tir" (filled before the simulator's check). */
+static void key_range(const rr_scene_key *kd, unsigned *r, double *lo, double *hi) {
+    *r = kd->range;
+    *lo = kd->lo;
+    *hi = kd->hi;
+    if (strncmp(kd->key, "vehicle.", 8) != 0 || (kd->type != RR_KT_NUM && kd->type != RR_KT_NUM4) ||
+        !strcmp(kd->key, "vehicle.kt") || !strcmp(kd->key, "vehicle.tyre_radius"))
+        return;
+    const rr_vehicle_limit *l = rr_vehicle_limit_find(kd->key + 8);
+    if (!l)
+        return;
+    *r = l->kind == RR_VLIM_POS ? RR_KR_GT : l->kind == RR_VLIM_NONNEG ? RR_KR_GE : RR_KR_NONE;
+    *lo = 0.0;
+    *hi = 0.0;
+}
+
 static int range_ok(const rr_scene_key *kd, double v, char *exp, size_t n) {
-    unsigned r = kd->range;
+    unsigned r;
+    double klo, khi;
+    key_range(kd, &r, &klo, &khi);
     int ok = isfinite(v);
-    ok = ok && (!(r & RR_KR_GT) || v > kd->lo) && (!(r & RR_KR_GE) || v >= kd->lo);
-    ok = ok && (!(r & RR_KR_LE) || v <= kd->hi) && (!(r & RR_KR_LT) || v < kd->hi);
+    ok = ok && (!(r & RR_KR_GT) || v > klo) && (!(r & RR_KR_GE) || v >= klo);
+    ok = ok && (!(r & RR_KR_LE) || v <= khi) && (!(r & RR_KR_LT) || v < khi);
     if (!ok) {
         char lo[64] = "", hi[64] = "";
         if (r & (RR_KR_GT | RR_KR_GE))
-            snprintf(lo, sizeof lo, "%s %g", (r & RR_KR_GT) ? ">" : ">=", kd->lo);
+            snprintf(lo, sizeof lo, "%s %g", (r & RR_KR_GT) ? ">" : ">=", klo);
         if (r & (RR_KR_LE | RR_KR_LT))
-            snprintf(hi, sizeof hi, "%s %g", (r & RR_KR_LE) ? "<=" : "<", kd->hi);
+            snprintf(hi, sizeof hi, "%s %g", (r & RR_KR_LE) ? "<=" : "<", khi);
         snprintf(exp, n, "a finite number%s%s%s%s", lo[0] || hi[0] ? " " : "", lo,
                  lo[0] && hi[0] ? " and " : "", hi);
     }
@@ -1250,9 +1274,25 @@ static int check_sim(ctx *c) {
     rr_diag_clear(&vd);
     int st = rr_vehicle_check(&sc->model.veh, &vd);
     if (st != RR_OK) {
-        char key[160];
+        char key[160], base[160];
         snprintf(key, sizeof key, "vehicle.%s", vd.key);
-        origin o = where(c, key);
+        snprintf(base, sizeof base, "%.*s", (int)strcspn(key, "["), key); /* "vehicle.mu[2]" */
+        origin o = where(c, base);
+        if (o.file == sc->path && c->vehicle_file[0] && !o.line)
+            o.file = c->vehicle_file;
+        rr_diag_set(c->d, o.file, o.line, key, vd.expected, vd.found, "%s", vd.msg);
+        return st;
+    }
+    rr_diag_clear(&vd);
+    if ((st = rr_sim_check_step(&sc->model, &sc->sim, &vd)) != RR_OK) {
+        /* named where the lighter of the two is set: the mass, else the step */
+        origin o = where(c, "vehicle.mu"), od = where(c, "simulation.dt_s");
+        const char *key = "vehicle.mu";
+        int mu_set = !strcmp(o.file, "--set"), dt_set = !strcmp(od.file, "--set");
+        if ((dt_set && !mu_set) || (!mu_set && !o.line && od.line)) {
+            o = od;
+            key = "simulation.dt_s";
+        }
         if (o.file == sc->path && c->vehicle_file[0] && !o.line)
             o.file = c->vehicle_file;
         rr_diag_set(c->d, o.file, o.line, key, vd.expected, vd.found, "%s", vd.msg);
@@ -1437,15 +1477,17 @@ static const char *type_text(const rr_scene_key *k, char *buf, size_t n) {
 }
 
 static void range_text(const rr_scene_key *k, char *buf, size_t n) {
-    unsigned r = k->range;
+    unsigned r;
+    double klo, khi;
+    key_range(k, &r, &klo, &khi);
     buf[0] = '\0';
     if (k->type != RR_KT_NUM && k->type != RR_KT_NUM4 && k->type != RR_KT_INT)
         return;
     char lo[48] = "", hi[48] = "";
     if (r & (RR_KR_GT | RR_KR_GE))
-        snprintf(lo, sizeof lo, "%s %g", (r & RR_KR_GT) ? ">" : ">=", k->lo);
+        snprintf(lo, sizeof lo, "%s %g", (r & RR_KR_GT) ? ">" : ">=", klo);
     if (r & (RR_KR_LE | RR_KR_LT))
-        snprintf(hi, sizeof hi, "%s %g", (r & RR_KR_LE) ? "<=" : "<", k->hi);
+        snprintf(hi, sizeof hi, "%s %g", (r & RR_KR_LE) ? "<=" : "<", khi);
     snprintf(buf, n, "%s%s%s", lo, lo[0] && hi[0] ? ", " : "", hi);
 }
 

@@ -15,7 +15,8 @@
  * or bare); absent -> left (+1).
  * Defaults for absent keys follow RR_TYRE_PARAMS in rr_tyre.h: REQ (and REQ61 for MF 6.1) are
  * errors naming the key, ZERO -> 0, ONE -> 1; present[] records what the file gave. INFLPRES
- * absent -> NOMPRES. FNOMIN, UNLOADED_RADIUS and LFZO must be > 0 (RR_ERANGE).
+ * absent -> NOMPRES. FNOMIN in (0, 1e6] N, UNLOADED_RADIUS in (0, 5] m, LFZO in (0, 100],
+ * VERTICAL_STIFFNESS and NOMPRES 0 or up to 1e9 N/m / 1e8 Pa (RR_ERANGE naming the key).
  */
 #include <errno.h>
 #include <float.h>
@@ -303,14 +304,27 @@ static int finish(tir_parser *tp) {
                                             : "a value (required by the MF 5.2 equations)",
                         "absent", "missing coefficient");
     }
-    static const int positive[] = {RR_TP_FNOMIN, RR_TP_UNLOADED_RADIUS, RR_TP_LFZO};
-    for (size_t k = 0; k < sizeof positive / sizeof positive[0]; k++) {
-        int i = positive[k];
+    /* the physical ranges of the coefficients that set the scale of everything else: one table,
+     * checked here so that a bad file names its key (FNOMIN = 1e308 would otherwise surface as a
+     * non-finite state of the scene at t = 0) */
+    static const struct {
+        int i;
+        double lo, hi; /* lo < x <= hi */
+        const char *what;
+    } ranges[] = {
+        {RR_TP_FNOMIN, 0.0, 1e6, "a nominal load in (0, 1e6] N"},
+        {RR_TP_UNLOADED_RADIUS, 0.0, 5.0, "a radius in (0, 5] m"},
+        {RR_TP_LFZO, 0.0, 100.0, "a scale factor in (0, 100]"},
+        {RR_TP_VERTICAL_STIFFNESS, -1.0, 1e9, "0 (absent) or a stiffness in (0, 1e9] N/m"},
+        {RR_TP_NOMPRES, -1.0, 1e8, "0 (absent) or a pressure in (0, 1e8] Pa"},
+    };
+    for (size_t k = 0; k < sizeof ranges / sizeof ranges[0]; k++) {
+        int i = ranges[k].i;
         double x = 0.0;
         rr_tyre_param_get(p, rr_tyre_param_name(i), &x);
-        if (!(x > 0.0)) {
+        if (!(x > ranges[k].lo && x <= ranges[k].hi) || (ranges[k].lo < 0 && x < 0)) {
             snprintf(buf, sizeof buf, "%.17g", x);
-            return fail(tp, RR_ERANGE, tp->line_of[i], rr_tyre_param_name(i), "a value > 0", buf,
+            return fail(tp, RR_ERANGE, tp->line_of[i], rr_tyre_param_name(i), ranges[k].what, buf,
                         "value out of range");
         }
     }

@@ -7,6 +7,8 @@
  * are increments; the loads must be clipped at zero).
  */
 #include <math.h>
+#include <stddef.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "rollreplay/rr_sim.h"
@@ -40,60 +42,58 @@ void rr_vehicle_default(rr_vehicle *veh) {
     veh->tyre_radius = 0.0;  /* 0: the scene loader takes UNLOADED_RADIUS from the .tir */
 }
 
-#define CHECK_POS(field)                                                                           \
-    do {                                                                                           \
-        if (!(veh->field > 0.0) || !isfinite(veh->field)) {                                        \
-            rr_diag_set(d, NULL, 0, #field, "a positive finite number", NULL, NULL);               \
-            return RR_ERANGE;                                                                      \
-        }                                                                                          \
-    } while (0)
-#define CHECK_NONNEG(field)                                                                        \
-    do {                                                                                           \
-        if (!(veh->field >= 0.0) || !isfinite(veh->field)) {                                       \
-            rr_diag_set(d, NULL, 0, #field, "a non-negative finite number", NULL, NULL);           \
-            return RR_ERANGE;                                                                      \
-        }                                                                                          \
-    } while (0)
-#define CHECK_FINITE(field)                                                                        \
-    do {                                                                                           \
-        if (!isfinite(veh->field)) {                                                               \
-            rr_diag_set(d, NULL, 0, #field, "a finite number", NULL, NULL);                        \
-            return RR_ERANGE;                                                                      \
-        }                                                                                          \
-    } while (0)
+/* The one table of vehicle limits: rr_vehicle_check applies it, the scene loader takes each
+ * vehicle key's range from it (rr_vehicle_limit_find) and docs/scene-format.md is generated from
+ * that (issue 14: the docs said cs_scale >= 0 and hs >= 0 while this check said > 0). */
+#define VL(name, n, kind)                                                                          \
+    { #name, offsetof(rr_vehicle, name), n, kind }
+static const rr_vehicle_limit limits[] = {
+    VL(ms, 1, RR_VLIM_POS),          VL(mu, 4, RR_VLIM_POS),
+    VL(Ixx, 1, RR_VLIM_POS),         VL(Iyy, 1, RR_VLIM_POS),
+    VL(Izz, 1, RR_VLIM_POS),         VL(Ixz, 1, RR_VLIM_FINITE),
+    VL(Izz_u, 1, RR_VLIM_NONNEG),    VL(a, 1, RR_VLIM_POS),
+    VL(b, 1, RR_VLIM_POS),           VL(tf, 1, RR_VLIM_POS),
+    VL(tr, 1, RR_VLIM_POS),          VL(hs, 1, RR_VLIM_POS),
+    VL(hra, 1, RR_VLIM_NONNEG),      VL(ks, 4, RR_VLIM_POS),
+    VL(cs, 4, RR_VLIM_NONNEG),       VL(ks_scale, 1, RR_VLIM_POS),
+    VL(cs_scale, 1, RR_VLIM_POS),    VL(kt, 1, RR_VLIM_POS),
+    VL(steer_ratio, 1, RR_VLIM_POS), VL(c_delta_phi, 1, RR_VLIM_FINITE),
+    VL(c_gamma, 1, RR_VLIM_FINITE),  VL(tyre_radius, 1, RR_VLIM_POS),
+};
+#undef VL
+
+const rr_vehicle_limit *rr_vehicle_limits(int *n) {
+    *n = (int)(sizeof limits / sizeof limits[0]);
+    return limits;
+}
+
+const rr_vehicle_limit *rr_vehicle_limit_find(const char *name) {
+    for (size_t i = 0; i < sizeof limits / sizeof limits[0]; i++)
+        if (!strcmp(limits[i].name, name))
+            return &limits[i];
+    return NULL;
+}
 
 int rr_vehicle_check(const rr_vehicle *veh, rr_diag *d) {
-    CHECK_POS(ms);
-    CHECK_POS(mu[0]);
-    CHECK_POS(mu[1]);
-    CHECK_POS(mu[2]);
-    CHECK_POS(mu[3]);
-    CHECK_POS(Ixx);
-    CHECK_POS(Iyy);
-    CHECK_POS(Izz);
-    CHECK_FINITE(Ixz);
-    CHECK_NONNEG(Izz_u);
-    CHECK_POS(a);
-    CHECK_POS(b);
-    CHECK_POS(tf);
-    CHECK_POS(tr);
-    CHECK_POS(hs);
-    CHECK_NONNEG(hra);
-    CHECK_POS(ks[0]);
-    CHECK_POS(ks[1]);
-    CHECK_POS(ks[2]);
-    CHECK_POS(ks[3]);
-    CHECK_NONNEG(cs[0]);
-    CHECK_NONNEG(cs[1]);
-    CHECK_NONNEG(cs[2]);
-    CHECK_NONNEG(cs[3]);
-    CHECK_POS(ks_scale);
-    CHECK_POS(cs_scale);
-    CHECK_POS(kt);
-    CHECK_POS(steer_ratio);
-    CHECK_FINITE(c_delta_phi);
-    CHECK_FINITE(c_gamma);
-    CHECK_POS(tyre_radius);
+    static const char *const words[] = {"a positive finite number", "a non-negative finite number",
+                                        "a finite number"};
+    for (size_t i = 0; i < sizeof limits / sizeof limits[0]; i++) {
+        const rr_vehicle_limit *l = &limits[i];
+        const double *x = (const double *)(const void *)((const char *)veh + l->off);
+        for (int k = 0; k < l->n; k++) {
+            int ok = isfinite(x[k]) && (l->kind == RR_VLIM_FINITE ||
+                                        (l->kind == RR_VLIM_POS ? x[k] > 0.0 : x[k] >= 0.0));
+            if (!ok) {
+                char key[32];
+                if (l->n > 1)
+                    snprintf(key, sizeof key, "%s[%d]", l->name, k);
+                else
+                    snprintf(key, sizeof key, "%s", l->name);
+                rr_diag_set(d, NULL, 0, key, words[l->kind], NULL, NULL);
+                return RR_ERANGE;
+            }
+        }
+    }
     if (veh->Ixx * veh->Izz - veh->Ixz * veh->Ixz <= 0.0) {
         rr_diag_set(d, NULL, 0, "Ixz", "|Ixz| < sqrt(Ixx*Izz)", NULL, NULL);
         return RR_ERANGE;
