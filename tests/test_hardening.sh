@@ -75,6 +75,11 @@ expect_err "render.size: expected even width and height from 16 to 8192, got 429
 check "inf in a trajectory" 2 "$RR" render tests/data/bad/traj/inf_roll.csv -o "$tmp/n" --size 64x48
 expect_err "inf_roll.csv:4: ay_mps2: expected a finite number, got \"inf\": column 3"
 
+# "nan" renders, with a warning naming every such channel and its times (inf is an error)
+printf 't_s,phi_rad,ay_mps2\n0,0,0\n0.1,nan,0.1\n0.2,nan,nan\n0.3,0.01,0.2\n' > "$tmp/nan.csv"
+check "nan in a trajectory: a warning" 0 "$RR" render "$tmp/nan.csv" -o "$tmp/nan" --size 64x48 --msaa 0
+expect_err "nan.csv: warning: not-a-number values \(nan\), drawn as 0 \(at rest\): phi at t = 0.1..0.2 s \(2 rows\), ay at t = 0.2 s"
+
 # budgets, checked before any work: the 1e12-second two-row trajectory is refused at once, and
 # nothing is drawn or created
 check "1e12 s trajectory refused before drawing" 2 "$RR" render tests/data/bad/traj/far_future.csv \

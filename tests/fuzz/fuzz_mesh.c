@@ -12,9 +12,9 @@
 #include "rollreplay/rr_render.h"
 #include "rollreplay/rr_view.h"
 
-static const char *const exts[] = {".obj", ".stl", ".ply", ".off", ".gltf", ".glb", ".raw",
-                                   ".ogex", ".3ds", ".dae", ".fbx", ".x", ".ac", ".nff",
-                                   ".smd", ".md2", ".ase", ".lwo", ".ms3d", ".3mf"};
+static const char *const exts[] = {".obj",  ".stl", ".ply", ".off", ".gltf", ".glb", ".raw",
+                                   ".ogex", ".3ds", ".dae", ".fbx", ".x",    ".ac",  ".nff",
+                                   ".smd",  ".md2", ".ase", ".lwo", ".ms3d", ".3mf"};
 static int in_process;
 
 int LLVMFuzzerInitialize(int *argc, char ***argv) {
