@@ -233,5 +233,46 @@ int main(int argc, char **argv) {
                                 "after 0.2: data row 3"));
     RR_CHECK(log && strstr(log, "furlong"));
     free(log);
+
+    /* --vehicle: the vehicle from a vehicle file, no scene: the speed stays assumed; RCF is
+     * derived (eq. 28) because the vehicle is known, and not without it */
+    snprintf(csv, sizeof csv, "%s/carsim_export.csv", dir);
+    snprintf(args, sizeof args,
+             "'%s' -o '%s/veh' --time 0:0.3 --vehicle '%s' --map Time=t --map Roll_deg=phi:deg "
+             "--map Ay_g=ay:g",
+             csv, dir, rr_test_src("scenes/vehicles/paper_a1.yaml"));
+    RR_CHECK(run(args) == 0);
+    snprintf(path, sizeof path, "%s/veh/frames.json", dir);
+    js = rr_test_slurp(path, NULL);
+    RR_CHECK(js && strstr(js, "\"vehicle_source\": \"vehicle file ") != NULL);
+    RR_CHECK(js && strstr(js, "\"speed_source\": \"assumed\"") != NULL);
+    RR_CHECK(json_list_has(js, "channels_derived", "rcf"));
+    RR_CHECK(json_list_has(js, "channels_assumed", "speed"));
+    free(js);
+    snprintf(path, sizeof path, "%s/veh/frames.csv", dir);
+    fc = rr_test_slurp(path, NULL);
+    if (fc) { /* frame 2, t = 0.2 s: phi 2 deg, ay 0.2 g; paper vehicle tf = tr = 0.75 m,
+               * hs = hra = 0.3 m; phi linear in t, so the inertia term is 0 */
+        double phi = 2.0 * 3.14159265358979323846 / 180.0, ay = 0.2 * 9.80665;
+        RR_CHECK_NEAR(csv_value(fc, 2, "rcf_m2ps2"), 9.81 * (0.75 - 0.3 * phi) - ay * 0.6, 1e-6,
+                      1e-6);
+    }
+    RR_CHECK(fc != NULL);
+    free(fc);
+    snprintf(args, sizeof args,
+             "'%s' -o '%s/noveh' --time 0:0.3 --map Time=t --map Roll_deg=phi:deg --map Ay_g=ay:g",
+             csv, dir);
+    RR_CHECK(run(args) == 0);
+    snprintf(path, sizeof path, "%s/noveh/frames.json", dir);
+    js = rr_test_slurp(path, NULL);
+    RR_CHECK(js && !json_list_has(js, "channels_derived", "rcf"));
+    free(js);
+    snprintf(args, sizeof args, "'%s' -o '%s/badveh' --vehicle '%s/none.yaml'", csv, dir, dir);
+    RR_CHECK(run(args) == 2);
+    snprintf(path, sizeof path, "%s/log", dir);
+    log = rr_test_slurp(path, NULL);
+    RR_CHECK(log && strstr(log, "vehicle from vehicle file "));
+    RR_CHECK(log && strstr(log, "none.yaml"));
+    free(log);
     return RR_TEST_RESULT();
 }

@@ -272,12 +272,19 @@ typedef struct rr_replay_import {
     char speed_source[300];   /* "scene NAME: 75.0 km/h", "column NAME: ...", "assumed", ... */
 } rr_replay_import;
 
-/* Reads path through the import map (nullable: none) and takes the vehicle and its speed from
- * the scene when given (its vehicle and speed_kmh replace the file's metadata), else from the
- * file (metadata, a speed column), else the defaults: imp says which. Returns rr_traj_import's
- * status; on failure tr is empty. Nullable: map, sc, d. */
+/* Reads path through the import map (nullable: none) and takes the vehicle from veh (a vehicle
+ * file, rr_replay_vehicle_load) or the scene when given, and the speed from the scene (their
+ * vehicle and speed_kmh replace the file's metadata), else both from the file (metadata, a
+ * speed column), else the defaults: imp says which. Returns rr_traj_import's status; on failure
+ * tr is empty. Nullable: map, sc, veh, d. */
 int rr_replay_import_read(const char *path, const rr_import_map *map, const struct rr_scene *sc,
-                          rr_traj *tr, rr_replay_import *imp, rr_diag *d);
+                          const struct rr_scene *veh, rr_traj *tr, rr_replay_import *imp,
+                          rr_diag *d);
+/* Loads a vehicle file for render --vehicle (rr_scene_load_vehicle) with the scene's tyre when
+ * sc is given, else the default tyre asset (a vehicle file's tyre_radius 0 takes its radius).
+ * Nullable: sc, d. */
+int rr_replay_vehicle_load(const char *path, const struct rr_scene *sc, struct rr_scene *out,
+                           rr_diag *d);
 
 /* ---------------------------------------------------------------- one run */
 typedef struct rr_replay_source {

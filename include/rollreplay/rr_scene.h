@@ -36,8 +36,9 @@ typedef struct rr_tyre_override {
 } rr_tyre_override;
 
 typedef struct rr_scene {
-    char path[512]; /* scene file as given */
-    char name[128]; /* scene name (default: file stem) */
+    char path[512];   /* scene file as given (the vehicle file with vehicle_only) */
+    int vehicle_only; /* 1: rr_scene_load_vehicle: a vehicle file, no scene (no speed) */
+    char name[128];   /* scene name (default: file stem) */
     char description[512];
     char vehicle_path[512];   /* resolved vehicle file ("" if inline / default) */
     char tyre_path[512];      /* resolved .tir path (front and rear) */
@@ -81,6 +82,11 @@ void rr_default_name(const char *path, char *out, size_t n);
  * line and key in d (an override's "file" is "--set"). Nullable: overrides when n_overrides = 0. */
 int rr_scene_load(const char *path, const char *const *overrides, int n_overrides, rr_scene *sc,
                   rr_diag *d);
+/* Loads only a vehicle file (the vehicle.* keys at its top level, as a scene's vehicle.file) with
+ * the given .tir file, every other key at its default (sc->vehicle_only = 1; the name is the
+ * file's). For replays of imported trajectories (render --vehicle). Errors as rr_scene_load. */
+int rr_scene_load_vehicle(const char *vehicle_path, const char *tyre_path, rr_scene *sc,
+                          rr_diag *d);
 /* Frees the maneuver table and zeroes sc. Nullable: sc. */
 void rr_scene_free(rr_scene *sc);
 /* Writes the trajectory metadata a scene decides (scene, maneuver, integrator, dt, angles from

@@ -22,7 +22,7 @@
 /* options shared by render and run; given marks what the command line set (it wins over the
  * scene's render section, which wins over the defaults of rr_replay_opts_default) */
 typedef struct render_args {
-    const char *traj_path, *scene_path, *outdir;
+    const char *traj_path, *scene_path, *vehicle_path, *outdir;
     const char *sets[MAX_SETS];
     int n_sets;
     rr_replay_opts o;
@@ -108,6 +108,9 @@ static void usage_render(FILE *f) {
                "what can be derived is, the rest is shown as unavailable.\n"
                "  --scene SCENE       take render settings, the scene name, the vehicle and its\n"
                "                      speed and the import: section from a scene file\n"
+               "  --vehicle FILE      take the vehicle (geometry, mass, tyre radius) from a\n"
+               "                      vehicle file (scenes/vehicles/); it wins over --scene's\n"
+               "                      vehicle; the speed stays the scene's or the file's\n"
                "  --map SRC=CH[:UNIT][:neg]  map a source column to a channel (repeatable), or\n"
                "  --map FILE.yaml     an import map (scenes/import/); see docs/import.md\n"
                "  --delimiter C       ',', ';' or tab (default: sniffed from the header)\n"
@@ -160,6 +163,9 @@ static int parse_args(int argc, char **argv, int is_run, render_args *a) {
         } else if (!strcmp(o, "--scene") && !is_run) {
             NEED_VALUE();
             a->scene_path = v;
+        } else if (!strcmp(o, "--vehicle") && !is_run) {
+            NEED_VALUE();
+            a->vehicle_path = v;
         } else if (!strcmp(o, "--map") && !is_run) {
             NEED_VALUE();
             if (a->n_maps >= MAX_SETS)
@@ -657,7 +663,21 @@ int cmd_render(int argc, char **argv) {
     rc = 2;
     rr_traj tr;
     char sha[65];
-    int st = rr_replay_import_read(a.traj_path, map, sc, &tr, imp, &d);
+    rr_scene *veh = NULL;
+    if (a.vehicle_path) {
+        veh = calloc(1, sizeof *veh);
+        int vst = veh ? rr_replay_vehicle_load(a.vehicle_path, sc, veh, &d) : RR_ENOMEM;
+        if (vst) {
+            rr_cli_error("cannot load the vehicle file", vst, &d);
+            free(veh);
+            goto done;
+        }
+    }
+    int st = rr_replay_import_read(a.traj_path, map, sc, veh, &tr, imp, &d);
+    if (veh) {
+        rr_scene_free(veh);
+        free(veh);
+    }
     if (st) {
         rr_cli_error("cannot read the trajectory", st, &d);
     } else if ((st = rr_file_sha256(a.traj_path, sha, &d))) {

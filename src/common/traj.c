@@ -338,6 +338,45 @@ int rr_traj_derive_missing(rr_traj *tr, double u0, unsigned char derived_mask[RR
         for (int i = 0; i < n; i++)
             tr->col[RR_CH_swa][i] = tr->col[RR_CH_delta1][i] * ratio;
     }
+    /* RCF (SPEC.md section 5, eq. 28) where the vehicle is known (tf, tr, hs, hra in the
+     * metadata: the file's own, or a scene's / vehicle file's written in by the replay; never
+     * the defaults): g [(tf + tr)/2 - hs |phi|] - |ay| (hs + hra + dz) - Ixx |phidd| / ms, with
+     * dz the CG rise channel when given (else 0: it is second order in phi), phidd the central
+     * difference of p (else the second difference of phi), and the inertia term only with Ixx
+     * and ms in the metadata. */
+    double tf, trk, hs, hra;
+    if (!tr->present[RR_CH_rcf] && tr->present[RR_CH_phi] && tr->present[RR_CH_ay] &&
+        rr_traj_meta_get_num(tr, RR_META_tf, &tf) && rr_traj_meta_get_num(tr, RR_META_tr, &trk) &&
+        rr_traj_meta_get_num(tr, RR_META_hs, &hs) && rr_traj_meta_get_num(tr, RR_META_hra, &hra)) {
+        if ((st = fill(tr, RR_CH_rcf, derived_mask)))
+            return st;
+        double ixx, ms;
+        int inertia = rr_traj_meta_get_num(tr, RR_META_Ixx, &ixx) &&
+                      rr_traj_meta_get_num(tr, RR_META_ms, &ms) && ms > 0;
+        const double *phi = tr->col[RR_CH_phi], *ay = tr->col[RR_CH_ay];
+        const double *dz = tr->present[RR_CH_cgrise] ? tr->col[RR_CH_cgrise] : NULL;
+        const double *p = tr->present[RR_CH_p] ? tr->col[RR_CH_p] : NULL;
+        for (int i = 0; i < n; i++) {
+            double phidd = 0.0;
+            if (inertia && n >= 3) {
+                int a = i == 0 ? 0 : i - 1, b = i == n - 1 ? n - 1 : i + 1;
+                if (p) {
+                    phidd = (p[b] - p[a]) / (t[b] - t[a]);
+                } else {
+                    a = i < 1 ? 0 : (i > n - 2 ? n - 3 : i - 1); /* three rows about i */
+                    b = a + 2;
+                    int m = a + 1;
+                    phidd =
+                        2.0 *
+                        ((phi[b] - phi[m]) / (t[b] - t[m]) - (phi[m] - phi[a]) / (t[m] - t[a])) /
+                        (t[b] - t[a]);
+                }
+            }
+            tr->col[RR_CH_rcf][i] = RR_G * (0.5 * (tf + trk) - hs * fabs(phi[i])) -
+                                    fabs(ay[i]) * (hs + hra + (dz ? dz[i] : 0.0)) -
+                                    (inertia ? ixx * fabs(phidd) / ms : 0.0);
+        }
+    }
     /* lift flags from tyre loads */
     for (int w = 0; w < 4; w++) {
         int lf = RR_CH_lift1 + w, fz = RR_CH_fz1 + w;

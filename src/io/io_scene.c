@@ -1365,8 +1365,10 @@ int rr_scene_traj_meta(const rr_scene *sc, rr_traj *tr) {
     return st;
 }
 
-int rr_scene_load(const char *path, const char *const *overrides, int n_overrides, rr_scene *sc,
-                  rr_diag *d) {
+/* a scene file with overrides, or (tyre_only != NULL) only the vehicle file at path with that
+ * tyre and every other key at its default */
+static int scene_load(const char *path, const char *tyre_only, const char *const *overrides,
+                      int n_overrides, rr_scene *sc, rr_diag *d) {
     RR_ASSERT(path && sc);
     memset(sc, 0, sizeof *sc);
     rr_import_map_init(&sc->import);
@@ -1379,14 +1381,18 @@ int rr_scene_load(const char *path, const char *const *overrides, int n_override
     snprintf(sc->path, sizeof sc->path, "%s", path);
     scene_dir(path, c->dir, sizeof c->dir);
     struct fy_document *scene_doc = NULL, *veh_doc = NULL;
-    int st = load_doc(c, sc->path, &scene_doc);
+    int st = tyre_only ? RR_OK : load_doc(c, sc->path, &scene_doc);
     /* scene and overrides first: they say which vehicle file and maneuver type to start from */
-    if (st == RR_OK)
+    if (st == RR_OK && scene_doc)
         st = flatten(c, fy_document_root(scene_doc), "", 0, sc->path, SRC_SCENE);
     for (int i = 0; st == RR_OK && i < n_overrides; i++)
         st = flatten_override(c, overrides[i]);
     int n_scene = c->n;
     defaults(sc);
+    if (tyre_only) {
+        snprintf(sc->vehicle_path, sizeof sc->vehicle_path, "%s", path);
+        snprintf(sc->tyre_path, sizeof sc->tyre_path, "%s", tyre_only);
+    }
     if (st == RR_OK) {
         int iv = last_of(c, find_key("vehicle.file"));
         if (iv >= 0)
@@ -1429,6 +1435,20 @@ int rr_scene_load(const char *path, const char *const *overrides, int n_override
     free(c);
     if (st != RR_OK)
         rr_scene_free(sc);
+    return st;
+}
+
+int rr_scene_load(const char *path, const char *const *overrides, int n_overrides, rr_scene *sc,
+                  rr_diag *d) {
+    return scene_load(path, NULL, overrides, n_overrides, sc, d);
+}
+
+int rr_scene_load_vehicle(const char *vehicle_path, const char *tyre_path, rr_scene *sc,
+                          rr_diag *d) {
+    RR_ASSERT(vehicle_path && tyre_path);
+    int st = scene_load(vehicle_path, tyre_path, NULL, 0, sc, d);
+    if (st == RR_OK)
+        sc->vehicle_only = 1;
     return st;
 }
 
