@@ -98,7 +98,7 @@ typedef struct rr_replay_opts {
     const char *mesh_axes;          /* nullable: guessed; gltf, iso, sae, up=+z,forward=+x */
     const char *mesh_units;         /* nullable: m; mm, cm, in (with mesh_placement own) */
     int mesh_placement;             /* 0 fit to the vehicle (default), 1 own (as modelled) */
-    int mesh_max_triangles;         /* body triangle budget (default 20000; 0: none) */
+    int mesh_max_triangles;         /* body triangle budget (default 12000; 0: none) */
     int mesh_import_mib;            /* address space a mesh import may add (0: 2048 MiB) */
     int mesh_import_cpu_s;          /* CPU seconds of a mesh import (0: 60) */
     const char *body_color;         /* nullable: paint of parts without colour ("R,G,B", #hex) */

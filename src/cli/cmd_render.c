@@ -65,7 +65,7 @@ static void usage_options(FILE *f) {
             "                      Z down) or up=+z,forward=+x (default: guessed, and said)\n"
             "  --mesh-placement P  fit (scaled to the vehicle, default) or own (as modelled)\n"
             "  --mesh-units U      m (default), mm, cm or in, with --mesh-placement own\n"
-            "  --mesh-budget N     simplify the body to at most N triangles (default 20000;\n"
+            "  --mesh-budget N     simplify the body to at most N triangles (default 12000;\n"
             "                      0: never)\n"
             "  --mesh-memory MIB   address space a mesh import may add (default 2048); mesh\n"
             "                      files are read in a child process under these limits\n"

@@ -219,7 +219,7 @@ static const rr_scene_key keys[] = {
     {"render.mesh_placement", RR_KT_ENUM, OFF(render.mesh_placement), 0, 0, ANY, e_place, "", "fit",
      "fit: scaled to the vehicle; own: as modelled (ground at the mesh's z = 0)."},
     {"render.mesh_max_triangles", RR_KT_INT, OFF(render.mesh_max_triangles), 0, 0, RR_KR_GE, 0, 0,
-     NULL, "", "20000", "Body mesh triangle budget (meshoptimizer simplification); 0 = none."},
+     NULL, "", "12000", "Body mesh triangle budget (meshoptimizer simplification); 0 = none."},
     {"render.body_color", RR_KT_STR, OFF(render.body_color), SZ(render.body_color), 0, ANY, NULL,
      "", "\"\"", "Paint of body parts without a colour: R,G,B in 0..1 or #rrggbb."},
     {"render.wheels", RR_KT_BOOL, OFF(render.wheels), 0, 0, ANY, NULL, "", "true",
@@ -1243,7 +1243,7 @@ static void defaults(rr_scene *sc) {
     sc->render.shadows = 1;
     sc->render.png_level = 1;
     sc->render.angles_deg = 1;
-    sc->render.mesh_max_triangles = 20000;
+    sc->render.mesh_max_triangles = 12000;
     sc->render.wheels = 1;
     snprintf(sc->render.mesh_units, sizeof sc->render.mesh_units, "m");
 }

@@ -20,7 +20,7 @@
 static const float default_paint[3] = {0.05f, 0.20f, 0.62f};
 static const float default_wheel_grey[3] = {0.04f, 0.04f, 0.045f};
 
-#define DEFAULT_BUDGET 20000
+#define DEFAULT_BUDGET 12000
 
 void rr_mesh_opts_default(rr_mesh_opts *o) {
     memset(o, 0, sizeof *o);

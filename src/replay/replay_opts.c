@@ -22,7 +22,7 @@ void rr_replay_opts_default(rr_replay_opts *o) {
     o->png = 1;
     o->png_level = 1;
     o->keyframes = 1;
-    o->mesh_max_triangles = 20000;
+    o->mesh_max_triangles = 12000;
     o->wheels = 1;
     o->frame_first = o->frame_last = -1;
     rr_video_opts_default(&o->video_opts);
