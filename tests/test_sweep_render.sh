@@ -49,6 +49,9 @@ for f in min_rcf_map_maneuver.amplitude_deg_speed_kmh min_rcf_vs_maneuver.amplit
         bad "figures: $f missing"; ls "$tmp/s/figures"
     fi
 done
+run 2 "$RR" figures "$tmp/s" -f png --quiet
+grep -q "FIGURES.md: already exists" "$tmp/err" && ok "figures again: refused without --force" || bad "figures again: $(cat "$tmp/err")"
+run 0 "$RR" figures "$tmp/s" -f png --quiet --force
 run 2 "$RR" figures "$tmp/s" "$tmp/s"
 grep -q "one sweep directory" "$tmp/err" && ok "figures: two sweep directories refused" || bad "figures: $(cat "$tmp/err")"
 

@@ -411,6 +411,9 @@ int rr_plot_fig_build(const rr_plot_set *s, int k, rr_plot_figure *f, double *sc
  * and line), RR_EINVAL (no numeric varied key) or a write error. Nullable: st, d. */
 int rr_plot_sweep_make(const rr_plot_set *style, const char *dir, const char *outdir,
                        rr_plot_stats *st, rr_diag *d);
+/* RR_OK when outdir holds no figures of a sweep yet (no FIGURES.md), else RR_EEXIST naming it
+ * (the command then refuses unless --force). Nullable: d. */
+int rr_plot_sweep_outputs_free(const char *outdir, rr_diag *d);
 
 /* Display conversion for a channel unit ("rad" -> deg when angles_deg, "m" -> unit "mm", ...):
  * returns the factor and writes the display unit text. */

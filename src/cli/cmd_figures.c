@@ -476,6 +476,10 @@ int cmd_figures(int argc, char **argv) {
 
     if (sweep) {
         rr_plot_stats st;
+        if (!force && (rc = rr_plot_sweep_outputs_free(outdir, &d)) != RR_OK) {
+            rr_cli_error("figures", rc, &d);
+            goto out;
+        }
         rc = rr_plot_sweep_make(s, pos[0], outdir, &st, &d);
         if (rc != RR_OK) {
             rr_cli_error("figures", rc, &d);

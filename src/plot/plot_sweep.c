@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "plot_internal.h"
 #include "rollreplay/rr_io.h"
@@ -524,6 +525,18 @@ static int write_md(FILE *f, void *user) {
 static int is_text_column(const char *name) {
     return !strcmp(name, "status") || !strcmp(name, "message") || !strcmp(name, "worst_state") ||
            !strcmp(name, "state_at_end") || !strcmp(name, "search_result");
+}
+
+int rr_plot_sweep_outputs_free(const char *outdir, rr_diag *d) {
+    char path[1200];
+    struct stat sb;
+    snprintf(path, sizeof path, "%.1100s/FIGURES.md", outdir);
+    if (lstat(path, &sb) != 0)
+        return RR_OK;
+    rr_diag_set(d, path, 0, NULL, NULL, NULL,
+                "already exists (figures of a sweep); use --force to overwrite the figures, or -o "
+                "another directory");
+    return RR_EEXIST;
 }
 
 int rr_plot_sweep_make(const rr_plot_set *style, const char *dir, const char *outdir,
