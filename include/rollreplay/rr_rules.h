@@ -7,6 +7,8 @@
 #ifndef RR_RULES_H
 #define RR_RULES_H
 
+#include <math.h>
+
 #include "rr_common.h"
 
 #ifdef __cplusplus
@@ -51,6 +53,16 @@ void rr_roll_state_rgb(int state, double rgb[3]);
 void rr_run_rgb(int run, double rgb[3]);
 /* Parses a state name; returns -1 if unknown. */
 int rr_roll_state_find(const char *name);
+
+/* The rollover criterion function, eq. 28 (SPEC.md section 5), the one formula the simulator's
+ * rr_rcf and the trajectory reader's derivation for imports both evaluate:
+ *   RCF = g [(tf + tr)/2 - hs |phi|] - |ay| (hs + hra + cg_rise) - Ixx |phidd| / ms
+ * (m^2/s^2; ms > 0; Ixx = 0 leaves the inertia term out). */
+static inline double rr_rcf_eq28(double tf, double tr, double hs, double hra, double Ixx, double ms,
+                                 double phi, double ay, double cg_rise, double phidd) {
+    return RR_G * (0.5 * (tf + tr) - hs * fabs(phi)) - fabs(ay) * (hs + hra + cg_rise) -
+           Ixx * fabs(phidd) / ms;
+}
 
 /* RCF zone of the gauge: 0 safe, 1 marginal (RCF < 0.25 rcf_static), 2 below zero; -1 when rcf is
  * NAN. The one home of the marginal threshold. */

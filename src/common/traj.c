@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "rollreplay/rr_rules.h"
 #include "rollreplay/rr_traj.h"
 
 #define NAME_(name, unit, doc) #name,
@@ -372,9 +373,9 @@ int rr_traj_derive_missing(rr_traj *tr, double u0, unsigned char derived_mask[RR
                         (t[b] - t[a]);
                 }
             }
-            tr->col[RR_CH_rcf][i] = RR_G * (0.5 * (tf + trk) - hs * fabs(phi[i])) -
-                                    fabs(ay[i]) * (hs + hra + (dz ? dz[i] : 0.0)) -
-                                    (inertia ? ixx * fabs(phidd) / ms : 0.0);
+            tr->col[RR_CH_rcf][i] =
+                rr_rcf_eq28(tf, trk, hs, hra, inertia ? ixx : 0.0, inertia ? ms : 1.0, phi[i],
+                            ay[i], dz ? dz[i] : 0.0, phidd);
         }
     }
     /* lift flags from tyre loads */

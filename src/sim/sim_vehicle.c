@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "rollreplay/rr_rules.h"
 #include "rollreplay/rr_sim.h"
 
 void rr_vehicle_default(rr_vehicle *veh) {
@@ -180,6 +181,6 @@ double rr_rcf_static(const rr_vehicle *veh) { return rr_rcf(veh, 0.0, 0.0, 0.0, 
 double rr_ssf(const rr_vehicle *veh) { return (veh->tf + veh->tr) / (2.0 * (veh->hs + veh->hra)); }
 
 double rr_rcf(const rr_vehicle *veh, double phi, double ay, double cg_rise, double phidd) {
-    return RR_G * (0.5 * (veh->tf + veh->tr) - veh->hs * fabs(phi)) -
-           fabs(ay) * (veh->hs + veh->hra + cg_rise) - veh->Ixx * fabs(phidd) / veh->ms;
+    return rr_rcf_eq28(veh->tf, veh->tr, veh->hs, veh->hra, veh->Ixx, veh->ms, phi, ay, cg_rise,
+                       phidd);
 }
