@@ -1,46 +1,31 @@
 /* hud_style.c - the one table of colours, text sizes and layout lengths (720p pixels). */
 #include "hud_internal.h"
 
-const hud_style hud_style_default = {
-    /* panels and text */
-    .panel_bg = {0.055, 0.065, 0.085, 0.78},
-    .panel_edge = {1.0, 1.0, 1.0, 0.16},
-    .text = {0.94, 0.95, 0.97, 1.0},
-    .text_dim = {0.63, 0.67, 0.73, 1.0},
-    .text_dark = {0.06, 0.07, 0.08, 1.0},
-    .separator = {1.0, 1.0, 1.0, 0.12},
-    /* RCF zones */
-    .safe = {0.16, 0.74, 0.36, 1.0},
-    .marginal = {0.98, 0.68, 0.12, 1.0},
-    .danger = {0.90, 0.16, 0.14, 1.0},
-    .unknown = {0.50, 0.52, 0.56, 1.0},
-    /* dial */
-    .dial_track = {0.0, 0.0, 0.0, 0.45},
-    .tick = {0.85, 0.87, 0.90, 0.85},
-    .needle = {0.97, 0.97, 0.98, 1.0},
-    .needle_edge = {0.0, 0.0, 0.0, 0.7},
-    .min_mark = {0.97, 0.97, 0.98, 1.0},
-    /* strip chart */
-    .plot_bg = {0.0, 0.0, 0.0, 0.28},
-    .grid = {1.0, 1.0, 1.0, 0.10},
-    .zero_line = {1.0, 1.0, 1.0, 0.45},
-    .band_danger = {0.90, 0.16, 0.14, 0.22},
-    .band_marginal = {0.98, 0.68, 0.12, 0.14},
-    .rcf_curve = {0.96, 0.96, 0.97, 1.0},
-    .phi_curve = {0.38, 0.72, 1.00, 1.0},
-    .cursor = {0.94, 0.95, 0.97, 0.95}, /* white: yellow is the ghost's */
-    .future_veil = {0.055, 0.065, 0.085, 0.55},
-    .spin_shade = {0.80, 0.30, 0.90, 0.20},
-    .tip_shade = {0.55, 0.60, 0.70, 0.22},
-    /* wheel lift, banners, inset */
-    .lift = {1.00, 0.70, 0.08, 1.0},
-    .lift_text = {0.06, 0.05, 0.02, 1.0},
-    .banner_lift = {1.00, 0.70, 0.08, 0.94},
-    .banner_spin = {0.62, 0.22, 0.74, 0.94},
-    .banner_text = {0.06, 0.05, 0.02, 1.0},
-    .inset_edge = {0.94, 0.95, 0.97, 0.95},
+/* the colours, one table for both layouts (they differ only in lengths and type sizes) */
+#define HUD_STYLE_COLOURS                                                                          \
+    /* panels and text */                                                                          \
+    .panel_bg = {0.055, 0.065, 0.085, 0.78}, .panel_edge = {1.0, 1.0, 1.0, 0.16},                  \
+    .text = {0.94, 0.95, 0.97, 1.0}, .text_dim = {0.63, 0.67, 0.73, 1.0},                          \
+    .text_dark = {0.06, 0.07, 0.08, 1.0}, .separator = {1.0, 1.0, 1.0, 0.12}, /* RCF zones */      \
+        .safe = {0.16, 0.74, 0.36, 1.0}, .marginal = {0.98, 0.68, 0.12, 1.0},                      \
+    .danger = {0.90, 0.16, 0.14, 1.0}, .unknown = {0.50, 0.52, 0.56, 1.0}, /* dial */              \
+        .dial_track = {0.0, 0.0, 0.0, 0.45}, .tick = {0.85, 0.87, 0.90, 0.85},                     \
+    .needle = {0.97, 0.97, 0.98, 1.0}, .needle_edge = {0.0, 0.0, 0.0, 0.7},                        \
+    .min_mark = {0.97, 0.97, 0.98, 1.0}, /* strip chart */                                         \
+        .plot_bg = {0.0, 0.0, 0.0, 0.28}, .grid = {1.0, 1.0, 1.0, 0.10},                           \
+    .zero_line = {1.0, 1.0, 1.0, 0.45}, .band_danger = {0.90, 0.16, 0.14, 0.22},                   \
+    .band_marginal = {0.98, 0.68, 0.12, 0.14}, .rcf_curve = {0.96, 0.96, 0.97, 1.0},               \
+    .phi_curve = {0.38, 0.72, 1.00, 1.0},                                                          \
+    .cursor = {0.94, 0.95, 0.97, 0.95}, /* white: yellow is the ghost's */                         \
+        .future_veil = {0.055, 0.065, 0.085, 0.55}, .spin_shade = {0.80, 0.30, 0.90, 0.20},        \
+    .tip_shade = {0.55, 0.60, 0.70, 0.22}, /* wheel lift, banners, inset */                        \
+        .lift = {1.00, 0.70, 0.08, 1.0}, .lift_text = {0.06, 0.05, 0.02, 1.0},                     \
+    .banner_lift = {1.00, 0.70, 0.08, 0.94}, .banner_spin = {0.62, 0.22, 0.74, 0.94},              \
+    .banner_text = {0.06, 0.05, 0.02, 1.0}, .inset_edge = {0.94, 0.95, 0.97, 0.95},                \
     .inset_shadow = {0.0, 0.0, 0.0, 0.55},
-    .text_style =
+
+const hud_style hud_style_default = {
+    HUD_STYLE_COLOURS.text_style =
         {
             [TXT_TITLE] = {HUD_FACE_SANS_BOLD, 17.0},
             [TXT_SUBTITLE] = {HUD_FACE_SANS, 12.5},
@@ -96,45 +81,7 @@ const hud_style hud_style_default = {
 /* the compact layout (frames narrower than RR_HUD_COMPACT_WIDTH): lengths in 360p pixels,
  * the type larger for the frame than the full layout's (its ticks 10 px at 360p, 5.5 before) */
 const hud_style hud_style_compact = {
-    /* panels and text */
-    .panel_bg = {0.055, 0.065, 0.085, 0.78},
-    .panel_edge = {1.0, 1.0, 1.0, 0.16},
-    .text = {0.94, 0.95, 0.97, 1.0},
-    .text_dim = {0.63, 0.67, 0.73, 1.0},
-    .text_dark = {0.06, 0.07, 0.08, 1.0},
-    .separator = {1.0, 1.0, 1.0, 0.12},
-    /* RCF zones */
-    .safe = {0.16, 0.74, 0.36, 1.0},
-    .marginal = {0.98, 0.68, 0.12, 1.0},
-    .danger = {0.90, 0.16, 0.14, 1.0},
-    .unknown = {0.50, 0.52, 0.56, 1.0},
-    /* dial */
-    .dial_track = {0.0, 0.0, 0.0, 0.45},
-    .tick = {0.85, 0.87, 0.90, 0.85},
-    .needle = {0.97, 0.97, 0.98, 1.0},
-    .needle_edge = {0.0, 0.0, 0.0, 0.7},
-    .min_mark = {0.97, 0.97, 0.98, 1.0},
-    /* strip chart */
-    .plot_bg = {0.0, 0.0, 0.0, 0.28},
-    .grid = {1.0, 1.0, 1.0, 0.10},
-    .zero_line = {1.0, 1.0, 1.0, 0.45},
-    .band_danger = {0.90, 0.16, 0.14, 0.22},
-    .band_marginal = {0.98, 0.68, 0.12, 0.14},
-    .rcf_curve = {0.96, 0.96, 0.97, 1.0},
-    .phi_curve = {0.38, 0.72, 1.00, 1.0},
-    .cursor = {0.94, 0.95, 0.97, 0.95}, /* white: yellow is the ghost's */
-    .future_veil = {0.055, 0.065, 0.085, 0.55},
-    .spin_shade = {0.80, 0.30, 0.90, 0.20},
-    .tip_shade = {0.55, 0.60, 0.70, 0.22},
-    /* wheel lift, banners, inset */
-    .lift = {1.00, 0.70, 0.08, 1.0},
-    .lift_text = {0.06, 0.05, 0.02, 1.0},
-    .banner_lift = {1.00, 0.70, 0.08, 0.94},
-    .banner_spin = {0.62, 0.22, 0.74, 0.94},
-    .banner_text = {0.06, 0.05, 0.02, 1.0},
-    .inset_edge = {0.94, 0.95, 0.97, 0.95},
-    .inset_shadow = {0.0, 0.0, 0.0, 0.55},
-    .text_style =
+    HUD_STYLE_COLOURS.text_style =
         {
             [TXT_TITLE] = {HUD_FACE_SANS_BOLD, 12.5},
             [TXT_SUBTITLE] = {HUD_FACE_SANS, 10.0},
