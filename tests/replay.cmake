@@ -34,6 +34,8 @@ if(TARGET rr_replay AND TARGET rollreplay)
   add_test(NAME test_replay_slurm
            COMMAND bash ${RR_SOURCE_DIR}/tests/replay/test_slurm.sh $<TARGET_FILE:rollreplay>
            WORKING_DIRECTORY ${RR_SOURCE_DIR})
+  # one private cluster at a time, as the other slurm tests (the same lock): run beside them
+  # under ctest -j2 it failed once in a clean clone and passed alone
   set_tests_properties(test_replay_slurm PROPERTIES LABELS "slurm;replay" TIMEOUT 300
-    SKIP_RETURN_CODE 77 ENVIRONMENT "${RR_RENDER_TEST_ENV}")
+    SKIP_RETURN_CODE 77 RESOURCE_LOCK slurm_cluster ENVIRONMENT "${RR_RENDER_TEST_ENV}")
 endif()
