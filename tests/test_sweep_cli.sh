@@ -16,16 +16,7 @@ RR=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 src=$(pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-fail=0
-ok() { echo "ok   $*"; }
-bad() { echo "FAIL: $*"; fail=1; }
-run() { # expected status, command...
-    local want=$1; shift
-    "$@" >"$tmp/out" 2>"$tmp/err"
-    local got=$?
-    [ "$got" -eq "$want" ] || { bad "status $got (expected $want): $*"; cat "$tmp/out" "$tmp/err"; }
-    return 0
-}
+. "$(dirname "$0")/rr_test_lib.sh"
 same() { # two files (or directories) with the same bytes
     if diff -r "$1" "$2" >/dev/null; then ok "$3"; else bad "$3: $1 and $2 differ"; diff -r "$1" "$2" | head -5; fi
 }

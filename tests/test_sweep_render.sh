@@ -16,16 +16,7 @@ RR=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 src=$(pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-fail=0
-ok() { echo "ok   $*"; }
-bad() { echo "FAIL: $*"; fail=1; }
-run() { # expected status, command...
-    local want=$1; shift
-    "$@" >"$tmp/out" 2>"$tmp/err"
-    local got=$?
-    [ "$got" -eq "$want" ] || { bad "status $got (expected $want): $*"; cat "$tmp/out" "$tmp/err"; }
-    return 0
-}
+. "$(dirname "$0")/rr_test_lib.sh"
 # the base scene, a copy with absolute paths (changed later)
 sed "s|file: ../../../scenes|file: $src/scenes|; s|^tyre: ../../..|tyre: $src|" \
     tests/data/sweep/short.yaml >"$tmp/base.yaml"
