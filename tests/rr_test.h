@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 static int rr_test_failures = 0;
 static int rr_test_checks = 0;
@@ -60,6 +61,39 @@ static inline const char *rr_test_src(const char *rel) {
     k = (k + 1) % 4;
     snprintf(buf[k], sizeof buf[k], "%s/%s", root ? root : ".", rel);
     return buf[k];
+}
+
+/* A document generated from a table (docs/scene-format.md, docs/trajectory-format.md, ...):
+ * `write` produces it; the copy in the source tree must be byte-identical (RR_UPDATE_DOCS=1
+ * rewrites it first). Returns the generated text for further checks (free it), or NULL. */
+static inline char *rr_test_generated_doc(const char *rel, int (*write)(FILE *), const char *test) {
+    char *gen = NULL;
+    size_t glen = 0;
+    FILE *m = open_memstream(&gen, &glen);
+    RR_CHECK(m && write(m) == 0);
+    if (m)
+        fclose(m);
+    if (!gen)
+        return NULL;
+    const char *path = rr_test_src(rel);
+    if (getenv("RR_UPDATE_DOCS")) {
+        FILE *f = fopen(path, "wb");
+        RR_CHECK(f && fwrite(gen, 1, glen, f) == glen);
+        if (f)
+            fclose(f);
+        fprintf(stderr, "rewrote %s\n", path);
+    }
+    FILE *f = fopen(path, "rb");
+    RR_CHECK_MSG(f != NULL, "%s missing: run %s with RR_UPDATE_DOCS=1", path, test);
+    if (f) {
+        char *doc = calloc(1, glen + 2);
+        size_t got = doc ? fread(doc, 1, glen + 1, f) : 0;
+        fclose(f);
+        RR_CHECK_MSG(got == glen && !memcmp(doc, gen, glen),
+                     "%s is stale (it is generated): run %s with RR_UPDATE_DOCS=1", rel, test);
+        free(doc);
+    }
+    return gen;
 }
 
 #endif

@@ -466,29 +466,9 @@ static void test_lock(void) {
 
 /* docs/trajectory-format.md is generated from the channel and metadata tables and kept current */
 static void test_traj_doc_up_to_date(void) {
-    char *gen = NULL;
-    size_t glen = 0;
-    FILE *m = open_memstream(&gen, &glen);
-    RR_CHECK(m && rr_traj_doc_write(m) == RR_OK);
-    fclose(m);
-    const char *path = rr_test_src("docs/trajectory-format.md");
-    if (getenv("RR_UPDATE_DOCS")) {
-        FILE *f = fopen(path, "wb");
-        RR_CHECK(f && fwrite(gen, 1, glen, f) == glen);
-        if (f)
-            fclose(f);
-        fprintf(stderr, "rewrote %s\n", path);
-    }
-    FILE *f = fopen(path, "rb");
-    RR_CHECK_MSG(f != NULL, "%s missing: run test_io with RR_UPDATE_DOCS=1", path);
-    if (f) {
-        char *doc = calloc(1, glen + 2);
-        size_t got = fread(doc, 1, glen + 1, f);
-        fclose(f);
-        RR_CHECK_MSG(got == glen && !memcmp(doc, gen, glen),
-                     "docs/trajectory-format.md is stale: run test_io with RR_UPDATE_DOCS=1");
-        free(doc);
-    }
+    char *gen = rr_test_generated_doc("docs/trajectory-format.md", rr_traj_doc_write, "test_io");
+    if (!gen)
+        return;
     /* every metadata key and channel is in it */
     for (int k = 0; k < RR_TRAJ_NMETA; k++) {
         char row[96];

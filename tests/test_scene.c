@@ -339,29 +339,9 @@ static void test_documented_defaults(void) {
 }
 
 static void test_doc_up_to_date(void) {
-    char *gen = NULL;
-    size_t glen = 0;
-    FILE *m = open_memstream(&gen, &glen);
-    RR_CHECK(m && rr_scene_doc_write(m) == RR_OK);
-    fclose(m);
-    const char *path = rr_test_src("docs/scene-format.md");
-    if (getenv("RR_UPDATE_DOCS")) {
-        FILE *f = fopen(path, "wb");
-        RR_CHECK(f && fwrite(gen, 1, glen, f) == glen);
-        if (f)
-            fclose(f);
-        fprintf(stderr, "rewrote %s\n", path);
-    }
-    FILE *f = fopen(path, "rb");
-    RR_CHECK_MSG(f != NULL, "%s missing: run test_scene with RR_UPDATE_DOCS=1", path);
-    if (f) {
-        char *doc = calloc(1, glen + 2);
-        size_t got = fread(doc, 1, glen + 1, f);
-        fclose(f);
-        RR_CHECK_MSG(got == glen && !memcmp(doc, gen, glen),
-                     "docs/scene-format.md is stale: run test_scene with RR_UPDATE_DOCS=1");
-        free(doc);
-    }
+    char *gen = rr_test_generated_doc("docs/scene-format.md", rr_scene_doc_write, "test_scene");
+    if (!gen)
+        return;
     /* every key of the table is in the doc */
     int n;
     const rr_scene_key *k = rr_scene_keys(&n);
