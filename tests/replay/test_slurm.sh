@@ -8,18 +8,10 @@
 set -u
 RR="$1"
 here=$(cd "$(dirname "$0")/../slurm" && pwd)
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/rr-slurm-render.XXXXXX")
-cleanup() {
-    bash "$here/cluster.sh" stop "$tmp/cluster" >/dev/null 2>&1 || true
-    rm -rf "$tmp"
-}
-trap cleanup EXIT
 export GALLIUM_DRIVER=llvmpipe
-rc=0
-bash "$here/cluster.sh" start "$tmp/cluster" || rc=$?
-[ "$rc" -ne 77 ] || exit 77
-[ "$rc" -eq 0 ] || { echo "FAIL: cluster did not start"; exit 1; }
-. "$tmp/cluster/env"
+. "$here/cluster_lib.sh"
+rr_cluster_up rr-slurm-render
+tmp=$work
 fail=0
 ARGS=(--size 160x96 --fps 10 --time 0:2 --quiet)
 "$RR" simulate scenes/fishhook.yaml -o "$tmp/sim" --quiet --set simulation.duration_s=2.0 &&
@@ -39,7 +31,7 @@ done
 jobs=$(sed -n 's/.*submitted array job \([0-9]*\), assemble job \([0-9]*\).*/\1 \2/p' "$tmp/submit.txt")
 [ -n "$jobs" ] || { echo "FAIL: no job ids"; exit 1; }
 # shellcheck disable=SC2086
-bash "$here/cluster.sh" wait "$tmp/cluster" $jobs || { echo "FAIL: jobs did not complete"; cat "$tmp"/out/slurm/*.log; fail=1; }
+rr_cluster_wait $jobs || { echo "FAIL: jobs did not complete"; cat "$tmp"/out/slurm/*.log; fail=1; }
 n=$(ls "$tmp"/out/slurm/shard_*.log 2>/dev/null | wc -l)
 [ "$n" -eq 3 ] && echo "ok   3 array tasks ran" || { echo "FAIL: $n shard logs"; fail=1; }
 if diff -q <(cd "$tmp/ref/frames" && sha256sum ./*) <(cd "$tmp/out/frames" && sha256sum ./*) >/dev/null &&

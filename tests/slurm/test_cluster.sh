@@ -4,22 +4,12 @@
 # stop every daemon by pid. Exit 77 (skip) where the cluster cannot run (not root, no Slurm).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-work=$(mktemp -d "${TMPDIR:-/tmp}/rr-slurm-test.XXXXXX")
-cleanup() {
-    bash "$here/cluster.sh" stop "$work/cluster" || true
-    rm -rf "$work"
-}
-trap cleanup EXIT
-
-rc=0
-bash "$here/cluster.sh" start "$work/cluster" || rc=$?
-[ "$rc" -ne 77 ] || exit 77
-[ "$rc" -eq 0 ] || { echo "FAIL: cluster did not start" >&2; exit 1; }
-. "$work/cluster/env"
+. "$here/cluster_lib.sh"
+rr_cluster_up rr-slurm-test
 
 jid=$(sbatch --parsable --array=0-2 --output="$work/out_%a.txt" \
     --wrap 'echo "$SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT $SLURMD_NODENAME"')
-bash "$here/cluster.sh" wait "$work/cluster" "$jid"
+rr_cluster_wait "$jid"
 
 fail=0
 for i in 0 1 2; do

@@ -8,19 +8,8 @@
 set -euo pipefail
 RR=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 src=$(pwd)
-here=$src/tests/slurm
-work=$(mktemp -d "${TMPDIR:-/tmp}/rr-sweep-slurm.XXXXXX")
-cleanup() {
-    bash "$here/cluster.sh" stop "$work/cluster" || true
-    rm -rf "$work"
-}
-trap cleanup EXIT
-
-rc=0
-bash "$here/cluster.sh" start "$work/cluster" || rc=$?
-[ "$rc" -ne 77 ] || exit 77
-[ "$rc" -eq 0 ] || { echo "FAIL: cluster did not start" >&2; exit 1; }
-. "$work/cluster/env"
+. "$src/tests/slurm/cluster_lib.sh"
+rr_cluster_up rr-sweep-slurm
 
 cat >"$work/grid.yaml" <<YAML
 name: slurmgrid
@@ -36,7 +25,7 @@ cd "$work"
 ids=$(sed -n 's/^submitted array job \([0-9]*\) and merge job \([0-9]*\).*/\1 \2/p' "$work/submit.txt")
 [ -n "$ids" ] || { echo "FAIL: no job ids printed" >&2; exit 1; }
 set -- $ids
-bash "$here/cluster.sh" wait "$work/cluster" "$1" "$2" || {
+rr_cluster_wait "$1" "$2" || {
     echo "FAIL: jobs did not complete" >&2
     tail -n 20 "$work"/dist/slurm/*.out >&2 || true
     exit 1
