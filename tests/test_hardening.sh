@@ -9,27 +9,9 @@ case "$RR" in /*) ;; *) RR="$PWD/$RR" ;; esac
 tmp=$(mktemp -d)
 mkdir -p "$tmp/tiny"
 trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() { # description, then the command's status must be $2 (10 s limit: a hang is status 124)
-    local what="$1" want="$2"; shift 2
-    timeout -k 2 10 "$@" >"$tmp/out" 2>"$tmp/err"
-    local got=$?
-    if [ "$got" -ne "$want" ]; then
-        echo "FAIL: $what: status $got, expected $want"; head -c 2000 "$tmp/err"; fail=1
-    else
-        echo "ok   $what"
-    fi
-}
-expect_err() { # the last command's stderr must match the regex
-    if ! grep -Eq -- "$1" "$tmp/err"; then
-        echo "FAIL: stderr does not match '$1':"; head -c 2000 "$tmp/err"; fail=1
-    fi
-}
-refute_err() { # the last command's stderr must not match the regex
-    if grep -Eq -- "$1" "$tmp/err"; then
-        echo "FAIL: stderr matches '$1':"; head -c 2000 "$tmp/err"; fail=1
-    fi
-}
+# every check runs under a 10 s limit: a hang is status 124
+RR_TEST_TIMEOUT=10
+. "$(dirname "$0")/rr_test_lib.sh"
 SCENE=tests/data/good/fishhook.yaml
 SHORT="--set simulation.duration_s=0.5"
 
@@ -60,7 +42,7 @@ expect_err "vehicle.ks: expected a number or list"
 refute_err "memory-@|^\[ERR\]|<memory"
 check "--set broken flow list" 2 "$RR" simulate "$SCENE" -o "$tmp/j" --set 'speed_kmh=[1,'
 refute_err "memory-@|<memory"
-[ -e "$tmp/j" ] && { echo "FAIL: a refused run wrote $tmp/j"; fail=1; }
+[ -e "$tmp/j" ] && { bad "a refused run wrote $tmp/j"; }
 
 # --size: the whole string, no int overflow
 check "--size with junk" 2 "$RR" render tests/data/good/traj_partial_crlf.csv -o "$tmp/s" --size 160x90abc
@@ -86,7 +68,7 @@ check "1e12 s trajectory refused before drawing" 2 "$RR" render tests/data/bad/t
     -o "$tmp/ff" --size 64x48 --quiet
 expect_err "far_future.csv: t = 0..1e\+12 s at 30 fps \(slow motion 1\) would draw 30000000000001 frames, more than the budget of 100000 frames per render"
 expect_err "--max-frames N raises it"
-[ -e "$tmp/ff/frames" ] && { echo "FAIL: the refused render created $tmp/ff/frames"; fail=1; }
+[ -e "$tmp/ff/frames" ] && { bad "the refused render created $tmp/ff/frames"; }
 printf 't_s,phi_rad\n0,0\n0.1,0.01\n0.2,0.02\n' > "$tmp/three.csv"
 check "--max-frames lowers the bound" 2 "$RR" render "$tmp/three.csv" -o "$tmp/mf" --size 64x48 \
     --quiet --max-frames 3
@@ -99,7 +81,7 @@ expect_err "a frame of 8192x8192 is 67108864 pixels, more than the budget of 167
 check "render memory estimate refused" 2 "$RR" render tests/data/good/traj_partial_crlf.csv \
     -o "$tmp/px" --size 4096x4096 --quiet --max-memory 256M
 expect_err "the render is estimated to take [0-9.]+ MiB of memory \(frames of 4096x4096 with 4-sample antialiasing\), more than the budget of 256 MiB"
-[ -e "$tmp/px" ] && { echo "FAIL: the refused render created $tmp/px"; fail=1; }
+[ -e "$tmp/px" ] && { bad "the refused render created $tmp/px"; }
 check "--max-rows" 2 "$RR" render "$tmp/three.csv" -o "$tmp/rows" --size 64x48 --quiet --max-rows 2
 expect_err "three.csv:4: more than 2 data rows, the budget for one trajectory \(--max-rows N raises it\)"
 # a legal hour at dt = output_dt = 1e-5 s: 360 million samples, 160 GB, refused up front
@@ -110,7 +92,7 @@ check "simulation memory estimate refused with the number" 2 "$RR" simulate "$SC
     --quiet --max-samples 400000000 \
     --set simulation.duration_s=3600 --set simulation.dt_s=1e-5 --set simulation.output_dt_s=1e-5
 expect_err "fishhook.yaml is estimated to take 161 GiB of memory \(360000001 samples of 60 channels\), more than the budget of 4.00 GiB"
-[ -e "$tmp/big" ] && { echo "FAIL: the refused simulation created $tmp/big"; fail=1; }
+[ -e "$tmp/big" ] && { bad "the refused simulation created $tmp/big"; }
 check "run: the simulation budget too" 2 "$RR" run "$SCENE" -o "$tmp/big" --quiet --max-samples 10
 expect_err "more than the budget of 10;"
 
@@ -124,11 +106,11 @@ refute_err "invalid argument"
 mkdir -p "$tmp/cwd"
 printf 'tyre: %s/assets/tyres/PacejkaBook_Defaults.tir\n' "$PWD" > "$tmp/cwd/...yaml"
 ( cd "$tmp/cwd" && timeout 20 "$RR" simulate ...yaml --quiet --set simulation.duration_s=0.2 ) \
-    >"$tmp/out" 2>"$tmp/err" || { echo "FAIL: simulate ...yaml"; cat "$tmp/err"; fail=1; }
+    >"$tmp/out" 2>"$tmp/err" || { bad "simulate ...yaml"; cat "$tmp/err"; }
 if [ -e "$tmp/cwd/trajectory.csv" ] || [ ! -e "$tmp/cwd/out/__/trajectory.csv" ]; then
-    echo "FAIL: ...yaml wrote outside out/:"; find "$tmp/cwd" | head; fail=1
+    bad "...yaml wrote outside out/:"; find "$tmp/cwd" | head
 else
-    echo "ok   ...yaml stays inside out/ (out/__)"
+    ok "...yaml stays inside out/ (out/__)"
 fi
 
 # messages name the failing input: a .tir value out of range names the tyre file, line and key
@@ -152,9 +134,9 @@ check "cs_scale = 0 (docs and simulator agree: > 0)" 2 "$RR" simulate "$SCENE" -
 expect_err "^rollreplay: --set: vehicle.cs_scale: expected a finite number > 0, got 0"
 grep -q '| `vehicle.cs_scale` | number |  | > 0 |' docs/scene-format.md &&
     grep -q '| `maneuver.cycles` | integer |  | >= 1, <= 64 |' docs/scene-format.md &&
-    echo "ok   docs/scene-format.md: cs_scale > 0, cycles 1..64 (from the one table)" ||
-    { echo "FAIL: docs/scene-format.md limits"; fail=1; }
-[ -e "$tmp/m" ] && { echo "FAIL: a refused scene wrote $tmp/m"; fail=1; }
+    ok "docs/scene-format.md: cs_scale > 0, cycles 1..64 (from the one table)" ||
+    { bad "docs/scene-format.md limits"; }
+[ -e "$tmp/m" ] && { bad "a refused scene wrote $tmp/m"; }
 
 # a full disk reads "No space left on device" (test_safe_write does /dev/full): a 64 KiB tmpfs,
 # in a private mount namespace where the system allows one, as the output directory
@@ -184,14 +166,36 @@ expect_err "o1/keyframes.png: already exists"
 : > "$tmp/taken.mp4"
 check "--video FILE refused without --force" 2 "$RR" $R3 -o "$tmp/o2" --video "$tmp/taken.mp4"
 expect_err "taken.mp4: already exists; use --force"
-[ -s "$tmp/taken.mp4" ] && { echo "FAIL: the refused render wrote $tmp/taken.mp4"; fail=1; }
-[ -e "$tmp/o2/frames" ] && { echo "FAIL: the refused render drew into $tmp/o2"; fail=1; }
+[ -s "$tmp/taken.mp4" ] && { bad "the refused render wrote $tmp/taken.mp4"; }
+[ -e "$tmp/o2/frames" ] && { bad "the refused render drew into $tmp/o2"; }
 mkdir -p "$tmp/o3" && echo keep > "$tmp/o3/frames.csv"
 check "video-only render: frames.csv refused" 2 "$RR" $R3 -o "$tmp/o3" --no-frames --video "$tmp/o3/v.gif"
 expect_err "o3/frames.csv: already exists"
-grep -qx keep "$tmp/o3/frames.csv" || { echo "FAIL: frames.csv was overwritten"; fail=1; }
+grep -qx keep "$tmp/o3/frames.csv" || { bad "frames.csv was overwritten"; }
 check "--force overwrites them" 0 "$RR" $R3 -o "$tmp/o1" --force
-[ -s "$tmp/o1/frames.json" ] && [ -s "$tmp/o1/keyframes.png" ] || { echo "FAIL: --force wrote nothing"; fail=1; }
+[ -s "$tmp/o1/frames.json" ] && [ -s "$tmp/o1/keyframes.png" ] || { bad "--force wrote nothing"; }
+# frames DIR --video FILE (assembling shards): an existing FILE is refused unless --force, before
+# any work (a directory that is not a render still says "already exists", not "no journal")
+mkdir -p "$tmp/not_a_render"
+check "frames --video FILE refused before any check" 2 "$RR" frames "$tmp/not_a_render" --video "$tmp/taken.mp4"
+expect_err "taken.mp4: already exists; use --force to overwrite it"
+refute_err "no journal"
+: > "$tmp/taken.gif"
+check "frames --video FILE of a render refused without --force" 2 "$RR" frames "$tmp/o1" --video "$tmp/taken.gif" --quiet
+expect_err "taken.gif: already exists; use --force"
+[ -s "$tmp/taken.gif" ] && bad "the refused assembly wrote $tmp/taken.gif"
+check "frames --video FILE --force" 0 "$RR" frames "$tmp/o1" --video "$tmp/taken.gif" --force --quiet
+[ -s "$tmp/taken.gif" ] || bad "frames --force wrote no video"
+check "frames --video into a new file" 0 "$RR" frames "$tmp/o1" --video "$tmp/new.gif" --quiet
+[ -s "$tmp/new.gif" ] || bad "frames wrote no new video"
+# render --slurm N --video FILE: the assemble job would write FILE after every shard ran, so an
+# existing FILE is refused when the scripts are written; with --force the assemble job gets it
+check "render --slurm: an existing video refused up front" 2 "$RR" $R3 -o "$tmp/sl" --slurm 2 --video "$tmp/taken.mp4"
+expect_err "taken.mp4: already exists; use --force"
+[ -e "$tmp/sl/slurm/assemble.sbatch" ] && bad "the refused --slurm wrote its scripts"
+check "render --slurm --force" 0 "$RR" $R3 -o "$tmp/sl" --slurm 2 --video "$tmp/taken.mp4" --force
+grep -q -- "--video .*taken.mp4.* --force" "$tmp/sl/slurm/assemble.sbatch" &&
+    ok "the assemble job overwrites with --force" || bad "assemble.sbatch: no --force"
 # grid: grid.json and frames.csv too
 check "grid" 0 "$RR" grid "$tmp/three.csv" "$tmp/three.csv" -o "$tmp/g" --size 64x48 --msaa 0 --quiet
 rm -rf "$tmp/g/frames"
@@ -209,6 +213,35 @@ check "compare index.html refused without --force" 2 "$RR" compare "$tmp/three.c
     -o "$tmp/cmp" --quiet
 expect_err "cmp/index.html: already exists"
 check "compare --force" 0 "$RR" compare "$tmp/three.csv" "$tmp/three.csv" -o "$tmp/cmp" --quiet --force
+# compare builds its report in a directory of its own beside DIFFDIR, under a hidden random name
+# (the old "DIFFDIR.tmp.<pid>" was removed recursively if it existed, then reused): a directory and
+# a symbolic link planted at the old names, for the very pid that runs, are left alone, and no
+# temporary is left beside DIFFDIR after a success or a failure
+mkdir -p "$tmp/cp" "$tmp/cp_victim"
+echo precious > "$tmp/cp_victim/keep.txt"
+check "compare with planted DIFFDIR.tmp.PID / DIFFDIR.old.PID" 0 sh -c \
+    'mkdir "$1.tmp.$$" && echo mine > "$1.tmp.$$/keep.txt" && ln -s "$2" "$1.old.$$" &&
+     echo $$ > "$1.pid" && exec "$3" compare "$4" "$4" -o "$1" --quiet' \
+    sh "$tmp/cp/rep" "$tmp/cp_victim" "$RR" "$tmp/three.csv"
+cp_pid=$(cat "$tmp/cp/rep.pid" 2>/dev/null)
+[ -s "$tmp/cp/rep/report.json" ] || bad "compare wrote no report"
+grep -qx mine "$tmp/cp/rep.tmp.$cp_pid/keep.txt" 2>/dev/null && [ -L "$tmp/cp/rep.old.$cp_pid" ] &&
+    grep -qx precious "$tmp/cp_victim/keep.txt" && ok "the planted entries are untouched" ||
+    bad "compare touched what was planted at rep.tmp.$cp_pid / rep.old.$cp_pid"
+check "compare --force replaces the report" 0 "$RR" compare "$tmp/three.csv" "$tmp/three.csv" -o "$tmp/cp/rep" --quiet --force
+printf 't_s,phi_rad\n0,0\n0.1,0.5\n0.2,0.02\n' > "$tmp/three_b.csv"
+cp -r "$tmp/cp/rep" "$tmp/cp_victim/report" && cp "$tmp/cp/rep/report.json" "$tmp/victim_report.json"
+check "compare --force into a symbolic link: the link is replaced, not followed" 1 sh -c \
+    'ln -s "$2" "$1" && exec "$3" compare "$4" "$5" -o "$1" --quiet --force' \
+    sh "$tmp/cp/linked" "$tmp/cp_victim/report" "$RR" "$tmp/three.csv" "$tmp/three_b.csv"
+[ -d "$tmp/cp/linked" ] && [ ! -L "$tmp/cp/linked" ] && [ -s "$tmp/cp/linked/report.json" ] &&
+    cmp -s "$tmp/cp_victim/report/report.json" "$tmp/victim_report.json" &&
+    ok "the link's target is untouched" || bad "compare followed a symbolic link at DIFFDIR"
+check "compare failing after the report was begun" 2 "$RR" compare "$tmp/o1" "$tmp/o2" -o "$tmp/cp/failed" --quiet
+[ -e "$tmp/cp/failed" ] && bad "a failed compare left $tmp/cp/failed"
+left=$(find "$tmp/cp" -maxdepth 1 -name '.*.tmp' | wc -l)
+[ "$left" -eq 0 ] && ok "no temporary directory left beside DIFFDIR" ||
+    { bad "temporaries left:"; find "$tmp/cp" -maxdepth 1 -name '.*.tmp'; }
 # figures: every figure file and the report
 mkdir -p "$tmp/run1" && cp "$tmp/three.csv" "$tmp/run1/trajectory.csv"
 FIG="figures $tmp/run1 -c phi -f png --dpi 30 --size 3x2 --report R.md --quiet"
@@ -219,7 +252,7 @@ rm "$tmp/fig/phi.png"
 check "figure report refused without --force" 2 "$RR" $FIG -o "$tmp/fig"
 expect_err "fig/R.md: already exists"
 check "figures --force" 0 "$RR" $FIG -o "$tmp/fig" --force
-[ -s "$tmp/fig/phi.png" ] || { echo "FAIL: figures --force wrote no phi.png"; fail=1; }
+[ -s "$tmp/fig/phi.png" ] || { bad "figures --force wrote no phi.png"; }
 
 # two renders into one directory: the first holds the lock (flock on its journal range) while
 # it writes, the second refuses, naming the holder, even with --force
@@ -237,7 +270,7 @@ wait "$lk_pid" 2>/dev/null
 sh_pid=$!
 check "a disjoint shard runs beside another" 0 "$RR" render "$tmp/three.csv" -o "$tmp/sh" --size 64x48 \
     --msaa 0 --quiet --shard 1/2
-wait "$sh_pid" || { echo "FAIL: shard 0 beside shard 1"; cat "$tmp/sh0"; fail=1; }
+wait "$sh_pid" || { bad "shard 0 beside shard 1"; cat "$tmp/sh0"; }
 
 echo "---"
 [ "$fail" -eq 0 ] && echo "all hardening checks passed"

@@ -182,6 +182,103 @@ static void test_errno_text(void) {
     RR_CHECK(entries() == 0);
 }
 
+/* a directory written as a whole (compare's report): a hidden random name that the temp parser
+ * reads back; nothing planted at a guessable name is followed, reused or removed; an existing
+ * directory is replaced in one step only when asked; a symbolic link in the way is replaced,
+ * its target untouched; no temp is left behind */
+static void put(const char *path, const char *text) {
+    FILE *f = fopen(path, "w");
+    if (f) {
+        fputs(text, f);
+        fclose(f);
+    }
+}
+
+static void test_tempdir(void) {
+    char rep[800], tmp[1100], name[512];
+    snprintf(rep, sizeof rep, "%s", at("report"));
+    /* what the old code used: "report.tmp.<pid>" (removed recursively, then created) and
+     * "report.old.<pid>"; plant a directory with a file in one and a symlink in the other */
+    char old_tmp[900], old_old[900], keep[1000];
+    snprintf(old_tmp, sizeof old_tmp, "%s.tmp.%ld", rep, (long)getpid());
+    snprintf(old_old, sizeof old_old, "%s.old.%ld", rep, (long)getpid());
+    RR_CHECK(mkdir(old_tmp, 0777) == 0);
+    snprintf(keep, sizeof keep, "%s/keep.txt", old_tmp);
+    put(keep, "mine\n");
+    RR_CHECK(mkdir(at("victim"), 0777) == 0);
+    put(at("victim/precious.txt"), "precious\n");
+    RR_CHECK(symlink("victim", old_old) == 0);
+
+    rr_diag d;
+    rr_diag_clear(&d);
+    RR_CHECK(rr_tempdir_make(rep, tmp, sizeof tmp, &d) == RR_OK);
+    const char *b = strrchr(tmp, '/') + 1;
+    long pid = 0;
+    RR_CHECK(rr_wfile_temp_parse(b, name, sizeof name, &pid) == 1 && !strcmp(name, "report") &&
+             pid == (long)getpid());
+    struct stat sb;
+    RR_CHECK(lstat(tmp, &sb) == 0 && S_ISDIR(sb.st_mode));
+    char f1[1200];
+    snprintf(f1, sizeof f1, "%s/report.json", tmp);
+    put(f1, "one\n");
+    RR_CHECK(rr_tempdir_commit(tmp, rep, RR_WRITE_NOREPLACE, &d) == RR_OK);
+    RR_CHECK(!strcmp(slurp(at("report/report.json")), "one\n"));
+
+    /* a second report: refused without replace (temp removed), swapped in with it */
+    char tmp2[1100];
+    RR_CHECK(rr_tempdir_make(rep, tmp2, sizeof tmp2, &d) == RR_OK);
+    RR_CHECK(strcmp(tmp, tmp2) != 0);
+    snprintf(f1, sizeof f1, "%s/report.json", tmp2);
+    put(f1, "two\n");
+    rr_diag_clear(&d);
+    RR_CHECK(rr_tempdir_commit(tmp2, rep, RR_WRITE_NOREPLACE, &d) == RR_EEXIST);
+    RR_CHECK_MSG(strstr(d.msg, "--force") != NULL, "%s", d.msg);
+    RR_CHECK(access(tmp2, F_OK) != 0);
+    RR_CHECK(!strcmp(slurp(at("report/report.json")), "one\n"));
+    RR_CHECK(rr_tempdir_make(rep, tmp2, sizeof tmp2, &d) == RR_OK);
+    snprintf(f1, sizeof f1, "%s/report.json", tmp2);
+    put(f1, "two\n");
+    RR_CHECK(rr_tempdir_commit(tmp2, rep, RR_WRITE_REPLACE, &d) == RR_OK);
+    RR_CHECK(!strcmp(slurp(at("report/report.json")), "two\n"));
+
+    /* a symlink at the report's name: replaced by the new directory, its target untouched */
+    char lnk[800];
+    snprintf(lnk, sizeof lnk, "%s", at("linked"));
+    RR_CHECK(symlink("victim", lnk) == 0);
+    RR_CHECK(rr_tempdir_make(lnk, tmp2, sizeof tmp2, &d) == RR_OK);
+    RR_CHECK(rr_tempdir_commit(tmp2, lnk, RR_WRITE_NOREPLACE, &d) == RR_EEXIST);
+    RR_CHECK(rr_tempdir_make(lnk, tmp2, sizeof tmp2, &d) == RR_OK);
+    RR_CHECK(rr_tempdir_commit(tmp2, lnk, RR_WRITE_REPLACE, &d) == RR_OK);
+    RR_CHECK(lstat(lnk, &sb) == 0 && S_ISDIR(sb.st_mode));
+    RR_CHECK(!strcmp(slurp(at("victim/precious.txt")), "precious\n"));
+
+    /* the planted entries are as they were, and no temp is left */
+    RR_CHECK(!strcmp(slurp(keep), "mine\n"));
+    RR_CHECK(lstat(old_old, &sb) == 0 && S_ISLNK(sb.st_mode));
+    DIR *dp = opendir(dir);
+    struct dirent *e;
+    int temps = 0;
+    while (dp && (e = readdir(dp)))
+        temps += rr_wfile_temp_parse(e->d_name, name, sizeof name, &pid);
+    if (dp)
+        closedir(dp);
+    RR_CHECK(temps == 0);
+    /* a temp removed as a tree, without following a link inside it */
+    RR_CHECK(rr_tempdir_make(rep, tmp2, sizeof tmp2, &d) == RR_OK);
+    snprintf(f1, sizeof f1, "%s/v", tmp2);
+    RR_CHECK(symlink("../victim", f1) == 0);
+    rr_tempdir_remove(tmp2);
+    RR_CHECK(access(tmp2, F_OK) != 0);
+    RR_CHECK(!strcmp(slurp(at("victim/precious.txt")), "precious\n"));
+    /* tidy up for the next test's entries() count */
+    rr_tempdir_remove(rep);
+    rr_tempdir_remove(lnk);
+    rr_tempdir_remove(old_tmp);
+    rr_tempdir_remove(at("victim"));
+    unlink(old_old);
+    RR_CHECK(entries() == 0);
+}
+
 int main(void) {
     const char *base = getenv("RR_BUILD_DIR");
     snprintf(dir, sizeof dir, "%s/test_safe_write.%ld", base ? base : "/tmp", (long)getpid());
@@ -192,6 +289,7 @@ int main(void) {
     RR_RUN(test_noreplace);
     RR_RUN(test_stream_child);
     RR_RUN(test_errno_text);
+    RR_RUN(test_tempdir);
     if (!rr_test_failures)
         rmdir(dir);
     return RR_TEST_RESULT();

@@ -170,12 +170,14 @@ int rr_frames_info_diff(const rr_frames_info *a, const rr_frames_info *b, char *
 /* A report directory is replaced as a whole: rr_compare_diffdir_begin checks that diffdir is
  * absent, empty or, with force, an earlier report (it holds report.json or index.html; without
  * force that is RR_EEXIST naming the file and --force) and creates a fresh temporary
- * directory beside it for this report (tmp, n bytes); rr_compare_diffdir_commit puts it in
- * place of the old one (which is removed: no stale image survives); rr_compare_diffdir_abort
- * removes the temporary directory. Return RR_OK, RR_EEXIST (diffdir holds other files: d says
- * so) or RR_EIO. Nullable: d. */
+ * directory beside it for this report (rr_tempdir_make: a hidden name with a random part that
+ * nothing planted can take over; tmp, n bytes); rr_compare_diffdir_commit puts it in place of
+ * the old one in one step (rr_tempdir_commit; the old one is removed: no stale image survives);
+ * rr_compare_diffdir_abort removes the temporary directory. Return RR_OK, RR_EEXIST (diffdir
+ * holds other files, or a report appeared meanwhile without force: d says so) or RR_EIO.
+ * Nullable: d. */
 int rr_compare_diffdir_begin(const char *diffdir, int force, char *tmp, size_t n, rr_diag *d);
-int rr_compare_diffdir_commit(const char *diffdir, const char *tmp, rr_diag *d);
+int rr_compare_diffdir_commit(const char *diffdir, const char *tmp, int force, rr_diag *d);
 void rr_compare_diffdir_abort(const char *tmp);
 
 /* A trajectory channel's unit (rr_channel_unit: "mps2", "nm", ...) as printed for people:

@@ -63,6 +63,22 @@ const char *rr_wfile_strerror(int errnum);
  * (n bytes) and the writer's pid into *pid; else 0. */
 int rr_wfile_temp_parse(const char *entry, char *name, size_t n, long *pid);
 
+/* A directory written as a whole (compare's report): rr_tempdir_make creates an empty directory
+ * beside path under the same unpredictable hidden name as rr_wfile's temps (".<name>.<pid>.<16
+ * random hex digits>.tmp", mode 0777 less the umask, so rr_wfile_temp_parse tells a dead writer's
+ * leftovers); mkdir never follows or reuses what is planted there. Its name goes into tmp (n
+ * bytes). Returns RR_OK, RR_EINVAL (path too long), RR_ENOTFOUND (no such parent) or RR_EIO.
+ * rr_tempdir_commit puts tmp in place of path: a rename when path is absent or an empty
+ * directory; with RR_WRITE_REPLACE an existing path (a directory, or a symbolic link, which is
+ * replaced, never followed) is swapped with tmp in one step (renameat2 RENAME_EXCHANGE) and the
+ * old tree then removed, so that path always names a whole old or a whole new directory. Without
+ * it an existing non-empty path is RR_EEXIST. Then the parent is fsynced. On failure tmp is
+ * removed and path left as it was; RR_OK, RR_EEXIST or RR_EIO. rr_tempdir_remove removes a tree
+ * without following symbolic links (nullable, "" is nothing). */
+int rr_tempdir_make(const char *path, char *tmp, size_t n, rr_diag *d);
+int rr_tempdir_commit(const char *tmp, const char *path, int flags, rr_diag *d);
+void rr_tempdir_remove(const char *tmp);
+
 /* The whole-file variant: the callback writes to f and returns RR_OK or an error; on any failure
  * the temp file is removed and path is untouched. rr_write_atomic replaces an existing file. */
 typedef int (*rr_write_fn)(FILE *f, void *user);

@@ -398,11 +398,12 @@ typedef struct rr_replay_check_result {
  * exactly one finished part of the journal, none being drawn, every frame's size and SHA-256
  * as recorded) and writes dir/frames.csv and dir/frames.json ("complete": true): shards merged
  * give the same bytes as one process. With video (nullable), first encodes the frames into it
- * with ffmpeg (vo: crf, codec, preset; fps from the render). Returns RR_OK; RR_EINVAL
- * (incomplete, duplicated or damaged: d names the frame or part), RR_EEXIST (a part is still
- * being drawn), RR_ENOTFOUND (no journal), RR_EINTERRUPTED (stop), RR_EIO. Nullable: vo, stop,
- * d. */
-int rr_replay_frames_check(const char *dir, const char *video, const rr_video_opts *vo,
+ * with ffmpeg (vo: crf, codec, preset; fps from the render). An existing video file is refused
+ * before anything is checked unless force. Returns RR_OK; RR_EINVAL (incomplete, duplicated or
+ * damaged: d names the frame or part), RR_EEXIST (a part is still being drawn, or the video
+ * exists without force), RR_ENOTFOUND (no journal), RR_EINTERRUPTED (stop), RR_EIO. Nullable:
+ * video, vo, stop, d. */
+int rr_replay_frames_check(const char *dir, const char *video, const rr_video_opts *vo, int force,
                            const volatile sig_atomic_t *stop, rr_replay_check_result *res,
                            rr_diag *d);
 
@@ -421,6 +422,8 @@ typedef struct rr_replay_slurm {
     int n_video_args;
     const char *partition;  /* nullable: #SBATCH --partition of both jobs */
     const char *time_limit; /* nullable: #SBATCH --time of each task / the assemble job */
+    int force;              /* 1: the assemble job replaces an existing video (--force); 0: an
+                             * existing video is refused here, before any script is written */
 } rr_replay_slurm;
 
 typedef struct rr_replay_slurm_result {
@@ -428,7 +431,8 @@ typedef struct rr_replay_slurm_result {
     char array_job[64], assemble_job[64];           /* job ids after rr_replay_slurm_submit */
 } rr_replay_slurm_result;
 
-/* Writes the two sbatch scripts (atomically). Returns RR_OK, RR_EINVAL or RR_EIO. Nullable: d. */
+/* Writes the two sbatch scripts (atomically). Returns RR_OK, RR_EINVAL, RR_EEXIST (the video
+ * exists and not force) or RR_EIO. Nullable: d. */
 int rr_replay_slurm_write(const rr_replay_slurm *s, rr_replay_slurm_result *res, rr_diag *d);
 /* Submits them: the array, then the assemble job with --dependency=afterok on it. Returns
  * RR_OK, RR_ENOTFOUND (no sbatch) or RR_EIO (d holds sbatch's exit status). Nullable: d. */

@@ -612,7 +612,7 @@ int cmd_compare(int argc, char **argv) {
         rr_diag_clear(&d);
         st = rr_compare_report_write(dd, &r, &d);
         if (st == RR_OK)
-            st = rr_compare_diffdir_commit(diffdir, tmpdir, &d);
+            st = rr_compare_diffdir_commit(diffdir, tmpdir, force, &d);
         if (st != RR_OK) {
             rr_cli_error("compare: report", st, &d);
             status = 2;

@@ -11,14 +11,16 @@
 
 static void usage(FILE *f) {
     fprintf(f, "usage: rollreplay frames DIR --check [--video FILE [--crf N] [--codec C] "
-               "[--preset P]] [--quiet]\n\n"
+               "[--preset P] [--force]] [--quiet]\n\n"
                "Checks a frames directory of rollreplay render / run (DIR/frames/, DIR/journal/):\n"
                "every frame index once, each in a finished part, none still being drawn, every\n"
                "frame's size and SHA-256 as its record says. Then writes DIR/frames.csv and\n"
                "DIR/frames.json (\"complete\": true): shards merged give the same bytes as one\n"
                "process. Exit 0: complete; 2: incomplete or damaged (the reason is printed).\n"
                "  --check             check and assemble (the default)\n"
-               "  --video FILE        also encode the frames into FILE (.mp4, .webm, .gif)\n"
+               "  --video FILE        also encode the frames into FILE (.mp4, .webm, .gif);\n"
+               "                      an existing FILE is refused before any check\n"
+               "  --force             overwrite an existing --video FILE\n"
                "  --crf N             video quality (default 20; lower is better)\n"
                "  --codec NAME        ffmpeg encoder (default libx264 / libvpx-vp9 / gif)\n"
                "  --preset NAME       x264 preset (default: ffmpeg's)\n"
@@ -27,7 +29,7 @@ static void usage(FILE *f) {
 
 int cmd_frames(int argc, char **argv) {
     const char *dir = NULL, *video = NULL;
-    int quiet = 0;
+    int quiet = 0, force = 0;
     rr_video_opts vo;
     rr_video_opts_default(&vo);
     for (int i = 1; i < argc; i++) {
@@ -58,6 +60,8 @@ int cmd_frames(int argc, char **argv) {
             }
         } else if (!strcmp(o, "--quiet")) {
             quiet = 1;
+        } else if (!strcmp(o, "--force")) {
+            force = 1;
         } else if (o[0] == '-' && o[1]) {
             fprintf(stderr, "rollreplay: frames: unknown option '%s'\n", o);
             usage(stderr);
@@ -77,7 +81,7 @@ int cmd_frames(int argc, char **argv) {
     rr_replay_check_result res;
     rr_diag d;
     rr_diag_clear(&d);
-    int st = rr_replay_frames_check(dir, video, &vo, &rr_cli_stop, &res, &d);
+    int st = rr_replay_frames_check(dir, video, &vo, force, &rr_cli_stop, &res, &d);
     if (st == RR_EINTERRUPTED) {
         fprintf(stderr, "rollreplay: frames: interrupted; nothing was written\n");
         return rr_cli_stop_status();

@@ -485,7 +485,8 @@ static int write_slurm(const render_args *a, const char *outdir) {
         av[n++] = "-o";
         av[n++] = outdir;
     }
-    rr_replay_slurm sl = {outdir, a->slurm, av, n, a->o.video, va, nv, a->partition, a->time_limit};
+    rr_replay_slurm sl = {outdir,       a->slurm,      av,        n, a->o.video, va, nv,
+                          a->partition, a->time_limit, a->o.force};
     rr_replay_slurm_result res;
     rr_diag d;
     rr_diag_clear(&d);

@@ -2,11 +2,9 @@
  * the trajectory time of each frame (frames.csv, read with libcsv), so that comparisons pair
  * frames by time and refuse renders made with other settings; the report directory replaced as
  * a whole; units as people write them. */
-#define _XOPEN_SOURCE 700 /* nftw */
 #include <csv.h>
 #include <dirent.h>
 #include <errno.h>
-#include <ftw.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -212,20 +210,6 @@ int rr_frames_info_diff(const rr_frames_info *a, const rr_frames_info *b, char *
 }
 
 /* ---------------------------------------------------------------- report directory */
-static int rm_entry(const char *path, const struct stat *sb, int flag, struct FTW *ftw) {
-    (void)sb;
-    (void)flag;
-    (void)ftw;
-    return remove(path) == 0 || errno == ENOENT ? 0 : -1;
-}
-
-static int rm_tree(const char *path) {
-    struct stat sb;
-    if (lstat(path, &sb) != 0)
-        return 0;
-    return nftw(path, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
-}
-
 int rr_compare_diffdir_begin(const char *diffdir, int force, char *tmp, size_t n, rr_diag *d) {
     struct stat sb;
     if (stat(diffdir, &sb) == 0) {
@@ -264,42 +248,14 @@ int rr_compare_diffdir_begin(const char *diffdir, int force, char *tmp, size_t n
     int st = rr_mkdirs(parent, d);
     if (st)
         return st;
-    snprintf(tmp, n, "%s.tmp.%ld", diffdir, (long)getpid());
-    rm_tree(tmp);
-    if (mkdir(tmp, 0777) != 0) {
-        rr_diag_set(d, tmp, 0, NULL, NULL, NULL, "cannot create: %s", strerror(errno));
-        return RR_EIO;
-    }
-    return RR_OK;
+    return rr_tempdir_make(diffdir, tmp, n, d);
 }
 
-int rr_compare_diffdir_commit(const char *diffdir, const char *tmp, rr_diag *d) {
-    char old[1200];
-    snprintf(old, sizeof old, "%.1100s.old.%ld", diffdir, (long)getpid());
-    struct stat sb;
-    int had = stat(diffdir, &sb) == 0;
-    if (had && rename(diffdir, old) != 0) {
-        rr_diag_set(d, diffdir, 0, NULL, NULL, NULL, "cannot move the old report away: %s",
-                    strerror(errno));
-        return RR_EIO;
-    }
-    if (rename(tmp, diffdir) != 0) {
-        int e = errno;
-        if (had)
-            rename(old, diffdir);
-        rr_diag_set(d, diffdir, 0, NULL, NULL, NULL, "cannot put the report in place: %s",
-                    strerror(e));
-        return RR_EIO;
-    }
-    if (had)
-        rm_tree(old);
-    return RR_OK;
+int rr_compare_diffdir_commit(const char *diffdir, const char *tmp, int force, rr_diag *d) {
+    return rr_tempdir_commit(tmp, diffdir, force ? RR_WRITE_REPLACE : RR_WRITE_NOREPLACE, d);
 }
 
-void rr_compare_diffdir_abort(const char *tmp) {
-    if (tmp && tmp[0])
-        rm_tree(tmp);
-}
+void rr_compare_diffdir_abort(const char *tmp) { rr_tempdir_remove(tmp); }
 
 /* ---------------------------------------------------------------- units */
 const char *rr_compare_unit_label(const char *unit) {

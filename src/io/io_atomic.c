@@ -1,11 +1,12 @@
 /* io_atomic.c - the one safe-write helper (temp created O_CREAT|O_EXCL|O_NOFOLLOW under a random
  * name in the target's directory, fsync, rename or link, directory fsync; Redis rdbSave with a
- * temp that cannot be hijacked), mkdir -p and SHA-256 of input files (nettle). On any failure the
- * destination is left as it was. */
-#define _DEFAULT_SOURCE /* getentropy */
+ * temp that cannot be hijacked), the same for a directory written as a whole, mkdir -p and SHA-256
+ * of input files (nettle). On any failure the destination is left as it was. */
+#define _GNU_SOURCE /* getentropy, renameat2, nftw */
 #include <ctype.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <ftw.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -41,6 +42,14 @@ static unsigned long long random_bits(void) {
     return r;
 }
 
+/* ".<name>.<pid>.<16 random hex>.tmp" beside path (rr_wfile_temp_parse reads it back) */
+static void temp_name(const char *path, char *buf, size_t n) {
+    const char *slash = strrchr(path, '/');
+    const char *base = slash ? slash + 1 : path;
+    snprintf(buf, n, "%.*s.%s.%ld.%016llx.tmp", (int)(base - path), path, base, (long)getpid(),
+             random_bits());
+}
+
 static int io_status(int e) { return e == ENOENT || e == ENOTDIR ? RR_ENOTFOUND : RR_EIO; }
 
 int rr_wfile_open(rr_wfile *w, const char *path, int flags, rr_diag *d) {
@@ -64,13 +73,8 @@ int rr_wfile_open(rr_wfile *w, const char *path, int flags, rr_diag *d) {
     }
     char dir[1100];
     rr_path_dirname(path, dir, sizeof dir);
-    const char *slash = strrchr(path, '/');
-    const char *base = slash ? slash + 1 : path;
     for (int tries = 0; tries < 16; tries++) {
-        unsigned long long r = random_bits();
-        /* path < 984 bytes: the name always fits */
-        snprintf(w->tmp, sizeof w->tmp, "%.*s.%s.%ld.%016llx.tmp", (int)(base - path), path, base,
-                 (long)getpid(), r);
+        temp_name(path, w->tmp, sizeof w->tmp); /* path < 984 bytes: the name always fits */
         w->fd = open(w->tmp, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
         if (w->fd >= 0 || errno != EEXIST)
             break;
@@ -189,6 +193,107 @@ int rr_wfile_commit(rr_wfile *w, rr_diag *d) {
         (void)fsync(dfd);
         close(dfd);
     }
+    return RR_OK;
+}
+
+/* ---------------------------------------------------------------- directories */
+static int rm_entry(const char *path, const struct stat *sb, int flag, struct FTW *ftw) {
+    (void)sb;
+    (void)flag;
+    (void)ftw;
+    return remove(path) == 0 || errno == ENOENT ? 0 : -1;
+}
+
+void rr_tempdir_remove(const char *tmp) {
+    struct stat sb;
+    if (!tmp || !tmp[0] || lstat(tmp, &sb) != 0)
+        return;
+    (void)nftw(tmp, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
+}
+
+int rr_tempdir_make(const char *path, char *tmp, size_t n, rr_diag *d) {
+    RR_ASSERT(path && tmp && n > 0);
+    tmp[0] = '\0';
+    size_t len = strlen(path);
+    while (len > 1 && path[len - 1] == '/')
+        len--; /* "report/" is the directory "report" */
+    if (len == 0 || len >= 984 || n < len + 40) {
+        rr_diag_set(d, path, 0, NULL, "a directory path shorter than 984 bytes", NULL, NULL);
+        return RR_EINVAL;
+    }
+    char p[1024];
+    memcpy(p, path, len);
+    p[len] = '\0';
+    int e = 0;
+    for (int tries = 0; tries < 16; tries++) {
+        temp_name(p, tmp, n);
+        if (mkdir(tmp, 0777) == 0)
+            return RR_OK;
+        e = errno;
+        if (e != EEXIST)
+            break;
+    }
+    char dir[1100];
+    rr_path_dirname(p, dir, sizeof dir);
+    rr_diag_set(d, path, 0, NULL, NULL, NULL, "cannot create a temporary directory in %s: %s", dir,
+                strerror(e));
+    tmp[0] = '\0';
+    return io_status(e);
+}
+
+int rr_tempdir_commit(const char *tmp, const char *path, int flags, rr_diag *d) {
+    RR_ASSERT(tmp && tmp[0] && path);
+    int e = 0;
+    /* absent, or an empty directory: the kernel replaces only that */
+    if (rename(tmp, path) == 0)
+        goto done;
+    e = errno;
+    if ((e == EEXIST || e == ENOTEMPTY || e == ENOTDIR || e == EISDIR) &&
+        !(flags & RR_WRITE_NOREPLACE)) {
+        /* one step: path names the new tree, tmp the old one (a symbolic link is swapped, never
+         * followed) */
+        if (renameat2(AT_FDCWD, tmp, AT_FDCWD, path, RENAME_EXCHANGE) == 0) {
+            rr_tempdir_remove(tmp);
+            goto done;
+        }
+        e = errno;
+        if (e == EINVAL || e == ENOSYS) {
+            /* no exchange on this file system: move the old tree onto an empty directory of our
+             * own (a rename may replace only that), then the new one into place */
+            char old[1100];
+            if (rr_tempdir_make(path, old, sizeof old, NULL) == RR_OK) {
+                if (rename(path, old) == 0) {
+                    if (rename(tmp, path) == 0) {
+                        rr_tempdir_remove(old);
+                        goto done;
+                    }
+                    e = errno;
+                    (void)rename(old, path);
+                } else {
+                    e = errno;
+                }
+                rr_tempdir_remove(old);
+            }
+        }
+    }
+    rr_tempdir_remove(tmp);
+    struct stat sb;
+    if ((e == EEXIST || e == ENOTEMPTY || e == ENOTDIR || e == EISDIR) && lstat(path, &sb) == 0) {
+        rr_diag_set(d, path, 0, NULL, NULL, NULL,
+                    "exists (and is not an empty directory); use --force to replace it");
+        return RR_EEXIST;
+    }
+    rr_diag_set(d, path, 0, NULL, NULL, NULL, "cannot put the directory in place: %s", strerror(e));
+    return RR_EIO;
+done : {
+    char dir[1100];
+    rr_path_dirname(path, dir, sizeof dir);
+    int dfd = flags & RR_WRITE_NOSYNC ? -1 : open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dfd >= 0) {
+        (void)fsync(dfd);
+        close(dfd);
+    }
+}
     return RR_OK;
 }
 

@@ -17,6 +17,10 @@
  * RR_OK or RR_EEXIST (d names the file and the options). */
 int rr_replay_outputs_free(const char *outdir, const rr_replay_opts *o, const char *const *names,
                            rr_diag *d);
+/* The video an assembly (rollreplay frames DIR --video FILE, a Slurm assemble job) is about to
+ * write: RR_EEXIST naming it and --force when it exists (also as a dangling symbolic link) and
+ * force is 0, else RR_OK. */
+int rr_replay_video_free(const char *video, int force, rr_diag *d);
 void rj_part_path(char *buf, size_t n, const char *outdir, long a, long b, const char *ext);
 /* DIR/frames/frame_%06ld.png */
 void rj_frame_path(char *buf, size_t n, const char *outdir, long j);

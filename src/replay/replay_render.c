@@ -594,11 +594,14 @@ done:
     return st;
 }
 
-int rr_replay_frames_check(const char *dir, const char *video, const rr_video_opts *vo,
+int rr_replay_frames_check(const char *dir, const char *video, const rr_video_opts *vo, int force,
                            const volatile sig_atomic_t *stop, rr_replay_check_result *res,
                            rr_diag *d) {
     RR_ASSERT(dir && res);
     memset(res, 0, sizeof *res);
+    int st = rr_replay_video_free(video, force, d); /* before anything is checked or hashed */
+    if (st)
+        return st;
     return rj_assemble(dir, 1, -1, video, vo, stop, res, d);
 }
 

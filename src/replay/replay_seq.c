@@ -134,6 +134,15 @@ int rr_replay_outputs_free(const char *outdir, const rr_replay_opts *o, const ch
     return RR_EEXIST;
 }
 
+int rr_replay_video_free(const char *video, int force, rr_diag *d) {
+    struct stat sb;
+    if (force || !video || lstat(video, &sb) != 0)
+        return RR_OK;
+    rr_diag_set(d, video, 0, NULL, NULL, NULL,
+                "already exists; use --force to overwrite it, or another file name");
+    return RR_EEXIST;
+}
+
 /* ---------------------------------------------------------------- the writer's side */
 /* frame j to the PNG sequence (temporary name, fsync, rename) and the video, then its record */
 static int seq_write(const rr_image *img, long j, void *user) {

@@ -15,6 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "replay_internal.h"
 #include "rollreplay/rr_io.h"
 #include "rollreplay/rr_replay.h"
 
@@ -78,6 +79,8 @@ static int write_script(FILE *f, void *user) {
         if (s->video) {
             fputs(" --video ", f);
             put_word(f, s->video);
+            if (s->force)
+                fputs(" --force", f);
             for (int i = 0; i < s->n_video_args; i++) {
                 fputc(' ', f);
                 put_word(f, s->video_args[i]);
@@ -104,6 +107,9 @@ int rr_replay_slurm_write(const rr_replay_slurm *s, rr_replay_slurm_result *res,
                         k ? "a Slurm time (e.g. 00:30:00)" : "a partition name", words[k], NULL);
             return RR_EINVAL;
         }
+    int st = rr_replay_video_free(s->video, s->force, d); /* not after every shard ran */
+    if (st)
+        return st;
     script sc;
     memset(&sc, 0, sizeof sc);
     sc.s = s;
@@ -113,7 +119,7 @@ int rr_replay_slurm_write(const rr_replay_slurm *s, rr_replay_slurm_result *res,
         return RR_EIO;
     }
     snprintf(sc.logdir, sizeof sc.logdir, "%.1000s/slurm", s->outdir);
-    int st = rr_mkdirs(sc.logdir, d);
+    st = rr_mkdirs(sc.logdir, d);
     if (st)
         return st;
     snprintf(res->array_script, sizeof res->array_script, "%.1050s/frames.sbatch", sc.logdir);

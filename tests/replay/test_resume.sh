@@ -23,9 +23,7 @@ cleanup() {
     rm -rf "$tmp"
 }
 trap cleanup EXIT
-fail=0
-ok() { echo "ok   $*"; }
-bad() { echo "FAIL: $*"; fail=1; }
+. "$(dirname "$0")/../rr_test_lib.sh" # fail=0, ok, bad
 export GALLIUM_DRIVER=llvmpipe
 
 ARGS=(--size 160x96 --fps 10 --time 0:2 --no-keyframes)

@@ -10,9 +10,7 @@ set -u
 RR="$1"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/rr-shards.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
-fail=0
-ok() { echo "ok   $*"; }
-bad() { echo "FAIL: $*"; fail=1; }
+. "$(dirname "$0")/../rr_test_lib.sh" # fail=0, ok, bad
 export GALLIUM_DRIVER=llvmpipe
 ARGS=(--size 160x96 --fps 10 --time 0:2 --quiet)
 "$RR" simulate scenes/fishhook.yaml -o "$tmp/sim" --quiet --set simulation.duration_s=2.0 ||
@@ -30,7 +28,7 @@ same_as_ref() {
     done
     ok "$what: frames, frames.csv, frames.json, keyframes.png identical to one process"
 }
-check() { # dir, expected status, stderr regex
+check_frames() { # dir, expected status, stderr regex (frames DIR --check)
     "$RR" frames "$1" --check >"$tmp/out" 2>"$tmp/err"
     local st=$?
     if [ "$st" -eq "$2" ] && grep -Eq "$3" "$tmp/err" "$tmp/out"; then
@@ -43,7 +41,7 @@ check() { # dir, expected status, stderr regex
 # two shards
 for i in 0 1; do "$RR" render "$T" -o "$tmp/two" "${ARGS[@]}" --shard "$i/2" || bad "shard $i/2"; done
 [ ! -e "$tmp/two/frames.json" ] && ok "shards alone write no frames.json" || bad "frames.json early"
-check "$tmp/two" 0 '21 frames complete \(2 parts'
+check_frames "$tmp/two" 0 '21 frames complete \(2 parts'
 same_as_ref "$tmp/two" "2 shards"
 
 # three shards out of order, 2 and 0 at the same time
@@ -51,12 +49,12 @@ same_as_ref "$tmp/two" "2 shards"
 p2=$!
 "$RR" render "$T" -o "$tmp/three" "${ARGS[@]}" --shard 0/3 || bad "shard 0/3"
 wait "$p2" || bad "shard 2/3"
-check "$tmp/three" 2 'frames 7\.\.13 are missing'
+check_frames "$tmp/three" 2 'frames 7\.\.13 are missing'
 "$RR" render "$T" -o "$tmp/three" "${ARGS[@]}" --shard 2/3 2>"$tmp/err"
 [ $? -eq 2 ] && grep -q 'already holds frames of 14..20' "$tmp/err" &&
     ok "a shard refuses frames already in its own range" || bad "shard rerun not refused"
 "$RR" render "$T" -o "$tmp/three" "${ARGS[@]}" --shard 1/3 || bad "shard 1/3"
-check "$tmp/three" 0 '21 frames complete \(3 parts'
+check_frames "$tmp/three" 0 '21 frames complete \(3 parts'
 same_as_ref "$tmp/three" "3 shards out of order"
 
 # the video from the merged set
@@ -69,20 +67,20 @@ grep -q "\"video\": \"$tmp/three/v.mp4\"" "$tmp/three/frames.json" && ok "frames
 
 # a missing frame, a damaged frame
 rm "$tmp/two/frames/frame_000015.png"
-check "$tmp/two" 2 'frame 15 is missing'
+check_frames "$tmp/two" 2 'frame 15 is missing'
 "$RR" render "$T" -o "$tmp/two" "${ARGS[@]}" --shard 1/2 --resume || bad "resume of shard 1/2"
-check "$tmp/two" 0 'complete'
+check_frames "$tmp/two" 0 'complete'
 printf '\377' | dd of="$tmp/two/frames/frame_000004.png" bs=1 seek=300 conv=notrunc 2>/dev/null
-check "$tmp/two" 2 'frame 4: SHA-256 .* differs from its record'
+check_frames "$tmp/two" 2 'frame 4: SHA-256 .* differs from its record'
 
 # a duplicated index: two ranges that overlap (frame 10 drawn by both)
 "$RR" render "$T" -o "$tmp/dup" "${ARGS[@]}" --frames 0:10 || bad "frames 0:10"
 rm "$tmp/dup/frames/frame_000010.png"
 "$RR" render "$T" -o "$tmp/dup" "${ARGS[@]}" --frames 10:20 || bad "frames 10:20"
-check "$tmp/dup" 2 'frame 10 is drawn twice'
+check_frames "$tmp/dup" 2 'frame 10 is drawn twice'
 
 # not a frames directory; a video with a shard
-check "$tmp/sim" 2 'no journal'
+check_frames "$tmp/sim" 2 'no journal'
 "$RR" render "$T" -o "$tmp/v" "${ARGS[@]}" --shard 0/2 --video "$tmp/v.mp4" 2>"$tmp/err"
 [ $? -eq 2 ] && grep -q 'a video needs every frame' "$tmp/err" && ok "--video with --shard refused" ||
     bad "--video with --shard accepted"
