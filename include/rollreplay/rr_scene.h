@@ -30,6 +30,20 @@ int rr_tir_load(const char *path, rr_tyre_params *p, rr_diag *d);
 /* ---------------------------------------------------------------- scenes */
 #define RR_SCENE_MAX_OVERRIDES 32
 
+/* A cache of the files scenes read (scene and vehicle YAML, .tir files, the hashes of steering
+ * tables), for loading many scenes from the same files (a sweep's cases): each file is read,
+ * checked and hashed once and each .tir parsed once, keyed by its path. Entries never change
+ * once made, so worker threads share one cache (lookups take its mutex). A scene loaded through
+ * a cache keeps a pointer to it (rr_scene.files): its input hash and summary name the SHA-256 of
+ * exactly the bytes that were parsed, even if a file changes on disk meanwhile; such a scene must
+ * not outlive the cache. A file that fails to read or parse is not kept (the next load reports
+ * the same error). */
+typedef struct rr_scene_files rr_scene_files;
+/* NULL when out of memory. */
+rr_scene_files *rr_scene_files_create(void);
+/* Frees every entry. Nullable: fc. */
+void rr_scene_files_destroy(rr_scene_files *fc);
+
 typedef struct rr_tyre_override {
     char key[32];
     double value;
@@ -69,6 +83,7 @@ typedef struct rr_scene {
         char body_color[32];                  /* "" = the default paint */
         int wheels;                           /* 0: the body mesh has its own */
     } render;
+    rr_scene_files *files; /* the cache it was loaded through (rr_scene_load_cached), or NULL */
 } rr_scene;
 
 /* The name a scene or sweep file without name: gets, used for the default output directory
@@ -82,6 +97,10 @@ void rr_default_name(const char *path, char *out, size_t n);
  * line and key in d (an override's "file" is "--set"). Nullable: overrides when n_overrides = 0. */
 int rr_scene_load(const char *path, const char *const *overrides, int n_overrides, rr_scene *sc,
                   rr_diag *d);
+/* rr_scene_load through a file cache (byte for byte the same scene, the same errors); sc->files
+ * is fc. Nullable: fc (then rr_scene_load). */
+int rr_scene_load_cached(rr_scene_files *fc, const char *path, const char *const *overrides,
+                         int n_overrides, rr_scene *sc, rr_diag *d);
 /* Loads only a vehicle file (the vehicle.* keys at its top level, as a scene's vehicle.file) with
  * the given .tir file, every other key at its default (sc->vehicle_only = 1; the name is the
  * file's). For replays of imported trajectories (render --vehicle). Errors as rr_scene_load. */

@@ -35,6 +35,8 @@ typedef struct rr_sweep_case {
     char **ov;          /* "key=TEXT" strings, as simulate --set takes them */
     const char **value; /* per column: the TEXT, or NULL where the case keeps the base value */
     char hash[65];      /* input hash (rr_sweep_hash_cases) */
+    long long samples;  /* output samples of one run (rr_sim_memory_estimate), after hashing */
+    double memory;      /* estimated bytes of one run with its trajectory (the same estimate) */
 } rr_sweep_case;
 
 typedef struct rr_sweep {
@@ -45,7 +47,9 @@ typedef struct rr_sweep {
     rr_sweep_case *cases;
     int nmetrics; /* resolved metric column ids (the default list when the file names none) */
     int metric[RR_SWEEP_MAX_METRICS];
-    int hashed; /* 1 after rr_sweep_hash_cases */
+    int hashed;            /* 1 after rr_sweep_hash_cases */
+    rr_scene_files *files; /* owned: every case's scene loads through it (one read, hash and
+                              .tir parse per file and sweep) */
 } rr_sweep;
 
 /* Loads and expands a sweep file: the product of its dimensions, the first slowest; checks the
@@ -92,6 +96,10 @@ typedef struct rr_sweep_stats {
     int n_reused; /* complete already (resume), or the same input hash as an earlier case */
     int n_ok, n_spun_out, n_non_finite, n_error; /* statuses of the cases of this shard */
     double wall_s;
+    int n_sims;        /* rr_simulate calls (a search makes several per case) */
+    double sim_cpu_s;  /* CPU time of the threads inside rr_simulate, all calls together */
+    double case_cpu_s; /* CPU time of the threads in the whole of each case (load, simulate,
+                          write), all cases together */
 } rr_sweep_stats;
 
 /* Runs a hashed sweep into o->dir: refuses an existing sweep directory unless resume or force

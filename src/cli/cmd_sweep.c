@@ -1,6 +1,7 @@
 /* cmd_sweep.c - "rollreplay sweep": argument parsing for design studies (rr_sweep does the work).
  *   rollreplay sweep SWEEP.yaml [-o DIR] [--jobs N] [--shard I/N] [--resume] [--force]
  *                    [--keep none|trajectories|failed] [--slurm [--submit] ...] [--quiet]
+ *                    [--verbose] [--max-samples N] [--max-memory SIZE]
  *   rollreplay sweep merge DIR [SHARD_DIR...]
  *   rollreplay sweep render DIR --cases ... (cmd_sweep_render.c)               */
 #include <stdio.h>
@@ -36,6 +37,8 @@ static void usage(FILE *f) {
         "                    default min(cases, 32)) and DIR/slurm/merge.sbatch; run nothing\n"
         "  --submit          with --slurm: submit both with sbatch (merge after the array)\n"
         "  --quiet           no progress or summary lines\n"
+        "  --verbose         also the threads' CPU time inside the simulator and in the cases\n"
+        "                    (stderr; results.csv never holds timings)\n"
         "merge: checks that every case of DIR/sweep.json is present once (in DIR or the shard\n"
         "directories, copied into DIR) and writes DIR/results.csv.\n"
         "render: chosen cases as one grid video (rollreplay sweep render --help).\n");
@@ -85,7 +88,7 @@ int cmd_sweep(int argc, char **argv) {
 #endif
     }
     const char *path = NULL, *outdir = NULL, *partition = NULL, *time_limit = NULL;
-    int jobs = 0, shard_i = 0, shard_n = 0, resume = 0, force = 0, quiet = 0;
+    int jobs = 0, shard_i = 0, shard_n = 0, resume = 0, force = 0, quiet = 0, verbose = 0;
     int slurm = 0, submit = 0, tasks = 0, cpus = 1;
     rr_sweep_keep keep = RR_SWEEP_KEEP_NONE;
     for (int i = 1; i < argc; i++) {
@@ -114,6 +117,8 @@ int cmd_sweep(int argc, char **argv) {
             force = 1;
         } else if (!strcmp(a, "--quiet") || !strcmp(a, "-q")) {
             quiet = 1;
+        } else if (!strcmp(a, "--verbose") || !strcmp(a, "-v")) {
+            verbose = 1;
         } else if (!strcmp(a, "--keep")) {
             if (v && !strcmp(v, "none"))
                 keep = RR_SWEEP_KEEP_NONE;
@@ -266,6 +271,13 @@ int cmd_sweep(int argc, char **argv) {
         else
             printf("  wrote %s/results.csv\n", dir);
     }
+    if (verbose)
+        fprintf(stderr,
+                "sweep %s: thread CPU inside rr_simulate %.6f s in %d runs (%.4f ms per run); "
+                "in the cases (load, simulate, write) %.6f s in %d cases (%.4f ms per case)\n",
+                sw->spec->name, s.sim_cpu_s, s.n_sims,
+                s.n_sims ? 1e3 * s.sim_cpu_s / s.n_sims : 0.0, s.case_cpu_s, s.n_run,
+                s.n_run ? 1e3 * s.case_cpu_s / s.n_run : 0.0);
     rr_sweep_destroy(sw);
     return 0;
 }

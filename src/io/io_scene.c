@@ -18,6 +18,7 @@
 #include <libfyaml.h>
 
 #include "io_import.h"
+#include "io_scene_files.h"
 #include "io_scene_keys.h"
 #include "io_yaml.h"
 #include "rollreplay/rr_parse.h"
@@ -371,7 +372,8 @@ typedef struct ctx {
     origin scale_org[RR_SCENE_MAX_OVERRIDES];
     char vehicle_file[512]; /* resolved vehicle file name for messages */
     int speed_seen_kmh, speed_seen_mps;
-    char *text[2]; /* scene and vehicle file contents (libfyaml points into them) */
+    char *text[2];      /* scene and vehicle file contents (libfyaml points into them) */
+    rr_scene_files *fc; /* nullable: the file cache (then the texts are the cache's) */
 } ctx;
 
 static void free_scalar(scalar *s) {
@@ -646,13 +648,20 @@ static int parse_yaml(ctx *c, const char *file, const char *text, size_t len,
 
 static int load_doc(ctx *c, const char *path, struct fy_document **out) {
     *out = NULL;
-    char **slot = c->text[0] ? &c->text[1] : &c->text[0];
+    const char *text = NULL;
     size_t len = 0;
-    int st = io_yaml_read(path, "a file", slot, &len, c->d);
+    int st;
+    if (c->fc) {
+        st = io_files_yaml(c->fc, path, "a file", &text, &len, c->d);
+    } else {
+        char **slot = c->text[0] ? &c->text[1] : &c->text[0];
+        st = io_yaml_read(path, "a file", slot, &len, c->d);
+        text = *slot;
+    }
     if (st != RR_OK)
         return st;
     struct fy_document *fyd = NULL;
-    st = parse_yaml(c, path, *slot, len, &fyd);
+    st = parse_yaml(c, path, text, len, &fyd);
     if (st == RR_OK && (st = io_yaml_root_mapping(fyd, path, c->d)) != RR_OK) {
         if (fyd)
             fy_document_destroy(fyd);
@@ -1183,7 +1192,8 @@ static int load_tyres(ctx *c) {
             veh->tyre[1] = veh->tyre[0];
             break;
         }
-        int st = rr_tir_load(files[ax], &veh->tyre[ax], c->d);
+        int st = c->fc ? io_files_tir(c->fc, files[ax], &veh->tyre[ax], c->d)
+                       : rr_tir_load(files[ax], &veh->tyre[ax], c->d);
         if (st != RR_OK)
             return st;
     }
@@ -1367,8 +1377,8 @@ int rr_scene_traj_meta(const rr_scene *sc, rr_traj *tr) {
 
 /* a scene file with overrides, or (tyre_only != NULL) only the vehicle file at path with that
  * tyre and every other key at its default */
-static int scene_load(const char *path, const char *tyre_only, const char *const *overrides,
-                      int n_overrides, rr_scene *sc, rr_diag *d) {
+static int scene_load(rr_scene_files *fc, const char *path, const char *tyre_only,
+                      const char *const *overrides, int n_overrides, rr_scene *sc, rr_diag *d) {
     RR_ASSERT(path && sc);
     memset(sc, 0, sizeof *sc);
     rr_import_map_init(&sc->import);
@@ -1378,6 +1388,7 @@ static int scene_load(const char *path, const char *tyre_only, const char *const
         return RR_ENOMEM;
     c->sc = sc;
     c->d = d;
+    c->fc = fc;
     snprintf(sc->path, sizeof sc->path, "%s", path);
     scene_dir(path, c->dir, sizeof c->dir);
     struct fy_document *scene_doc = NULL, *veh_doc = NULL;
@@ -1435,18 +1446,25 @@ static int scene_load(const char *path, const char *tyre_only, const char *const
     free(c);
     if (st != RR_OK)
         rr_scene_free(sc);
+    else
+        sc->files = fc;
     return st;
 }
 
 int rr_scene_load(const char *path, const char *const *overrides, int n_overrides, rr_scene *sc,
                   rr_diag *d) {
-    return scene_load(path, NULL, overrides, n_overrides, sc, d);
+    return scene_load(NULL, path, NULL, overrides, n_overrides, sc, d);
+}
+
+int rr_scene_load_cached(rr_scene_files *fc, const char *path, const char *const *overrides,
+                         int n_overrides, rr_scene *sc, rr_diag *d) {
+    return scene_load(fc, path, NULL, overrides, n_overrides, sc, d);
 }
 
 int rr_scene_load_vehicle(const char *vehicle_path, const char *tyre_path, rr_scene *sc,
                           rr_diag *d) {
     RR_ASSERT(vehicle_path && tyre_path);
-    int st = scene_load(vehicle_path, tyre_path, NULL, 0, sc, d);
+    int st = scene_load(NULL, vehicle_path, tyre_path, NULL, 0, sc, d);
     if (st == RR_OK)
         sc->vehicle_only = 1;
     return st;

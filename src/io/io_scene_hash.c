@@ -7,6 +7,7 @@
 
 #include <nettle/sha2.h>
 
+#include "io_scene_files.h"
 #include "io_scene_keys.h"
 #include "rollreplay/rr_scene.h"
 
@@ -15,10 +16,11 @@ static void put(struct sha256_ctx *h, const char *s) {
 }
 
 /* a file the simulation reads: its SHA-256 stands for it ("" when there is none) */
-static int put_file(struct sha256_ctx *h, const char *key, const char *path, rr_diag *d) {
+static int put_file(struct sha256_ctx *h, rr_scene_files *fc, const char *key, const char *path,
+                    rr_diag *d) {
     char hex[65] = "";
     if (path[0]) {
-        int st = rr_file_sha256(path, hex, d);
+        int st = io_files_sha256(fc, path, hex, d);
         if (st != RR_OK)
             return st;
     }
@@ -66,7 +68,7 @@ int rr_scene_input_hash(const rr_scene *sc, const char *extra, char hex[65], rr_
             /* the simulation's inputs by content; render assets by name (not read to simulate) */
             if (!strcmp(k->key, "vehicle.file") || !strcmp(k->key, "tyre.file") ||
                 !strcmp(k->key, "tyre.rear_file") || !strcmp(k->key, "maneuver.table")) {
-                st = put_file(&h, k->key, (const char *)p, d);
+                st = put_file(&h, sc->files, k->key, (const char *)p, d);
                 if (st != RR_OK)
                     return st;
                 continue;

@@ -10,6 +10,7 @@
 
 #include <json-c/json.h>
 
+#include "io_scene_files.h"
 #include "rollreplay/rr_scene.h"
 
 static json_object *num(double v) {
@@ -40,7 +41,8 @@ static json_object *num4(const double v[4]) {
 }
 
 /* path and SHA-256 of an input file ("" = none: both null) */
-static void put_file(json_object *o, const char *pkey, const char *skey, const char *path) {
+static void put_file(json_object *o, const char *pkey, const char *skey, const char *path,
+                     rr_scene_files *fc) {
     char hex[65];
     if (!path || !path[0]) {
         put(o, pkey, NULL);
@@ -48,7 +50,7 @@ static void put_file(json_object *o, const char *pkey, const char *skey, const c
         return;
     }
     put_str(o, pkey, path);
-    put_str(o, skey, rr_file_sha256(path, hex, NULL) == RR_OK ? hex : NULL);
+    put_str(o, skey, io_files_sha256(fc, path, hex, NULL) == RR_OK ? hex : NULL);
 }
 
 static json_object *build(const rr_scene *sc, const rr_run_result *res) {
@@ -63,13 +65,13 @@ static json_object *build(const rr_scene *sc, const rr_run_result *res) {
 
     json_object *scene = json_object_new_object();
     put_str(scene, "name", sc->name);
-    put_file(scene, "path", "sha256", sc->path);
+    put_file(scene, "path", "sha256", sc->path, sc->files);
     put_str(scene, "description", sc->description);
     put(root, "scene", scene);
 
     json_object *veh = json_object_new_object();
     put_str(veh, "name", v->name);
-    put_file(veh, "path", "sha256", sc->vehicle_path);
+    put_file(veh, "path", "sha256", sc->vehicle_path, sc->files);
     put_num(veh, "ms", v->ms);
     put(veh, "mu", num4(v->mu));
     put_num(veh, "Ixx", v->Ixx);
@@ -95,9 +97,9 @@ static json_object *build(const rr_scene *sc, const rr_run_result *res) {
     put(root, "vehicle", veh);
 
     json_object *tyre = json_object_new_object();
-    put_file(tyre, "path", "sha256", sc->tyre_path);
+    put_file(tyre, "path", "sha256", sc->tyre_path, sc->files);
     if (sc->tyre_path_rear[0] && strcmp(sc->tyre_path_rear, sc->tyre_path) != 0)
-        put_file(tyre, "rear_path", "rear_sha256", sc->tyre_path_rear);
+        put_file(tyre, "rear_path", "rear_sha256", sc->tyre_path_rear, sc->files);
     put_int(tyre, "fittyp", v->tyre[0].fittyp);
     put_int(tyre, "mf_version", v->tyre[0].mf_version);
     json_object *scal = json_object_new_object();
@@ -132,7 +134,7 @@ static json_object *build(const rr_scene *sc, const rr_run_result *res) {
     put_int(man, "cycles", m->cycles);
     put_str(man, "direction", m->direction < 0 ? "right" : "left");
     if (m->kind == RR_MAN_TABLE) {
-        put_file(man, "table", "table_sha256", sc->table_path);
+        put_file(man, "table", "table_sha256", sc->table_path, sc->files);
         put_int(man, "table_points", m->n_table);
     }
     put(root, "maneuver", man);

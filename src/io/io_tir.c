@@ -26,10 +26,10 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "io_scene_files.h"
 #include "rollreplay/rr_parse.h"
 #include "rollreplay/rr_scene.h"
 
-#define TIR_MAX_BYTES (4L << 20)
 #define TIR_KEY_MAX 64
 #define TIR_SEC_MAX 64
 
@@ -334,11 +334,9 @@ static int finish(tir_parser *tp) {
     return RR_OK;
 }
 
-int rr_tir_load(const char *path, rr_tyre_params *p, rr_diag *d) {
-    RR_ASSERT(path && p);
-    rr_diag_clear(d);
+/* parses the n bytes at buf (modified in place: line ends become NULs) into p */
+static int tir_parse(const char *path, char *buf, size_t n, rr_tyre_params *p, rr_diag *d) {
     memset(p, 0, sizeof *p);
-
     tir_parser tp;
     memset(&tp, 0, sizeof tp);
     tp.path = path;
@@ -346,14 +344,7 @@ int rr_tir_load(const char *path, rr_tyre_params *p, rr_diag *d) {
     rr_tyre_params tmp;
     rr_tyre_params_init(&tmp);
     tp.p = &tmp;
-
-    char *buf = NULL;
-    size_t n = 0;
-    int st = rr_text_load(path, (size_t)TIR_MAX_BYTES, &buf, &n, d);
-    if (st == RR_ENOTFOUND)
-        st = RR_EIO; /* this reader's contract: every file-system failure is RR_EIO */
-    if (st != RR_OK)
-        goto done;
+    int st = RR_OK;
     if (n == 0) {
         st = fail(&tp, RR_EPARSE, 0, "", "KEY = value lines", "an empty file", "empty file");
         goto done;
@@ -382,11 +373,41 @@ int rr_tir_load(const char *path, rr_tyre_params *p, rr_diag *d) {
         st = finish(&tp);
 
 done:
-    free(buf);
     free(tp.seen);
     if (st == RR_OK)
         *p = tmp;
     else
         memset(p, 0, sizeof *p);
+    return st;
+}
+
+int io_tir_parse_text(const char *path, const char *text, size_t n, rr_tyre_params *p, rr_diag *d) {
+    RR_ASSERT(path && p && (text || !n));
+    rr_diag_clear(d);
+    char *buf = malloc(n + 1);
+    if (!buf) {
+        memset(p, 0, sizeof *p);
+        return RR_ENOMEM;
+    }
+    if (n)
+        memcpy(buf, text, n);
+    buf[n] = '\0';
+    int st = tir_parse(path, buf, n, p, d);
+    free(buf);
+    return st;
+}
+
+int rr_tir_load(const char *path, rr_tyre_params *p, rr_diag *d) {
+    RR_ASSERT(path && p);
+    rr_diag_clear(d);
+    memset(p, 0, sizeof *p);
+    char *buf = NULL;
+    size_t n = 0;
+    int st = rr_text_load(path, (size_t)IO_TIR_MAX_BYTES, &buf, &n, d);
+    if (st == RR_ENOTFOUND)
+        st = RR_EIO; /* this reader's contract: every file-system failure is RR_EIO */
+    if (st == RR_OK)
+        st = tir_parse(path, buf, n, p, d);
+    free(buf);
     return st;
 }

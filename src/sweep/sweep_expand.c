@@ -80,6 +80,7 @@ void rr_sweep_destroy(rr_sweep *sw) {
         free(sw->cases[i].value);
     }
     free(sw->cases);
+    rr_scene_files_destroy(sw->files);
     rr_sweep_spec_free(sw->spec);
     free(sw->spec);
     free(sw);
@@ -126,7 +127,10 @@ int rr_sweep_create(const char *path, rr_sweep **out, rr_diag *d) {
     RR_ASSERT(path && out);
     *out = NULL;
     rr_sweep *sw = calloc(1, sizeof *sw);
-    if (!sw || !(sw->spec = calloc(1, sizeof *sw->spec))) {
+    if (!sw || !(sw->spec = calloc(1, sizeof *sw->spec)) ||
+        !(sw->files = rr_scene_files_create())) {
+        if (sw)
+            free(sw->spec);
         free(sw);
         return RR_ENOMEM;
     }

@@ -160,7 +160,8 @@ static int hash_one(pool *p, int worker, int item) {
     rr_diag ld, out;
     rr_diag_clear(&ld);
     rr_diag_clear(&out);
-    int st = rr_scene_load(sw->spec->base, (const char *const *)cs->ov, cs->nov, sc, &ld);
+    int st = rr_scene_load_cached(sw->files, sw->spec->base, (const char *const *)cs->ov, cs->nov,
+                                  sc, &ld);
     if (st == RR_OK && sw->spec->has_search) {
         /* the search key must take a number: try its lower end */
         char ov[RR_SWEEP_KEY_LEN + 48], num[40];
@@ -171,7 +172,7 @@ static int hash_one(pool *p, int worker, int item) {
             ovs[i] = cs->ov[i];
         ovs[cs->nov] = ov;
         rr_scene_free(sc);
-        st = rr_scene_load(sw->spec->base, ovs, cs->nov + 1, sc, &ld);
+        st = rr_scene_load_cached(sw->files, sw->spec->base, ovs, cs->nov + 1, sc, &ld);
         if (st != RR_OK && !strcmp(ld.file, "--set") && !strcmp(ld.key, sw->spec->search.key)) {
             rr_diag_set(&out, sw->spec->path, sw->spec->search.line, "search", ld.expected,
                         ld.found, "%s", ld.msg);
@@ -179,13 +180,15 @@ static int hash_one(pool *p, int worker, int item) {
         }
         rr_scene_free(sc);
         if (st == RR_OK)
-            st = rr_scene_load(sw->spec->base, (const char *const *)cs->ov, cs->nov, sc, &ld);
+            st = rr_scene_load_cached(sw->files, sw->spec->base, (const char *const *)cs->ov,
+                                      cs->nov, sc, &ld);
     }
     if (st != RR_OK) {
         case_error(sw, cs, &ld, &out);
         return pool_fail(p, item, st, &out);
     }
     st = rr_scene_input_hash(sc, hc->extra, cs->hash, &ld);
+    cs->memory = rr_sim_memory_estimate(&sc->sim, &cs->samples);
     rr_scene_free(sc);
     if (st != RR_OK) {
         case_error(sw, cs, &ld, &out);
@@ -287,7 +290,17 @@ typedef struct wstate {
     rr_scene *sc[2]; /* [0] the current run, [1] the best so far (search) */
     rr_run_result *res[2];
     rr_traj traj[2];
+    int n_sims;
+    double sim_cpu_s, case_cpu_s; /* this thread's CPU time inside rr_simulate / in its cases */
 } wstate;
+
+/* CPU time of the calling thread (the simulation cost of a case, whatever else the machine runs) */
+static double thread_cpu_s(void) {
+    struct timespec ts;
+    if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0)
+        return 0.0;
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 typedef struct run_ctx {
     rr_sweep *sw;
@@ -319,7 +332,7 @@ static int simulate_into(run_ctx *rc, wstate *w, const rr_sweep_case *cs, const 
     rr_scene_free(w->sc[0]);
     rr_diag ld;
     rr_diag_clear(&ld);
-    int st = rr_scene_load(rc->sw->spec->base, ovs, n, w->sc[0], &ld);
+    int st = rr_scene_load_cached(rc->sw->files, rc->sw->spec->base, ovs, n, w->sc[0], &ld);
     if (st != RR_OK) {
         case_error(rc->sw, cs, &ld, d);
         return st;
@@ -329,8 +342,11 @@ static int simulate_into(run_ctx *rc, wstate *w, const rr_sweep_case *cs, const 
     if (keep_traj && (st = rr_scene_traj_meta(w->sc[0], &w->traj[0])) != RR_OK)
         return st;
     rr_diag sd; /* a non-finite state or a rejected setting is in the run's result */
+    double c0 = thread_cpu_s();
     st = rr_simulate(&w->sc[0]->model, &w->sc[0]->maneuver, &w->sc[0]->sim, &w->traj[0], w->res[0],
                      NULL, NULL, &sd);
+    w->sim_cpu_s += thread_cpu_s() - c0;
+    w->n_sims++;
     if (st == RR_ENOMEM) {
         rr_diag_set(d, NULL, 0, NULL, NULL, NULL, "out of memory in case %d", cs->index);
         return st;
@@ -417,6 +433,7 @@ static int run_one(pool *p, int worker, int item) {
     const rr_sweep_spec *sp = rc->sw->spec;
     const rr_sweep_case *cs = &rc->sw->cases[rc->todo[item]];
     wstate *w = &rc->ws[worker];
+    double c0 = thread_cpu_s();
     rr_diag d;
     rr_diag_clear(&d);
     int keep_all = o->keep == RR_SWEEP_KEEP_TRAJECTORIES;
@@ -440,7 +457,7 @@ static int run_one(pool *p, int worker, int item) {
     char dir[1100], path[1100];
     if (st == RR_OK)
         st = rr_sweep_case_path(dir, sizeof dir, o->dir, cs->hash, NULL, &d);
-    if (st == RR_OK)
+    if (st == RR_OK && mkdir(dir, 0777) != 0) /* DIR/cases exists: one call, mostly */
         st = rr_mkdirs(dir, &d);
     const rr_run_result *res = w->res[0];
     int failed = res->status != RR_OK || !isnan(res->metrics.t_spinout);
@@ -454,6 +471,7 @@ static int run_one(pool *p, int worker, int item) {
             st = rr_summary_write_extra(path, w->sc[0], res, "case", text, RR_WRITE_NOSYNC, &d);
     }
     json_object_put(cj);
+    w->case_cpu_s += thread_cpu_s() - c0;
     if (st != RR_OK)
         return pool_fail(p, item, st, &d);
     pthread_mutex_lock(&p->lock);
@@ -532,6 +550,37 @@ int rr_sweep_prepare_dir(const rr_sweep *sw, const rr_sweep_opts *o, rr_diag *d)
     return st;
 }
 
+static int by_hash(const void *a, const void *b) {
+    const rr_sweep_case *x = *(const rr_sweep_case *const *)a,
+                        *y = *(const rr_sweep_case *const *)b;
+    int c = strcmp(x->hash, y->hash);
+    return c ? c : (x->index > y->index) - (x->index < y->index);
+}
+
+/* (*dup)[i] = 1 for each case of this shard whose input hash an earlier case of the shard has
+ * (one computation per hash): sorted by (hash, index), every case after the first of its hash */
+static int mark_duplicates(const rr_sweep *sw, const rr_sweep_opts *o, unsigned char **dup) {
+    size_t n = (size_t)(sw->ncases > 0 ? sw->ncases : 1);
+    *dup = calloc(n, 1);
+    const rr_sweep_case **ix = calloc(n, sizeof *ix);
+    if (!*dup || !ix) {
+        free(*dup);
+        *dup = NULL;
+        free(ix);
+        return RR_ENOMEM;
+    }
+    int m = 0;
+    for (int i = 0; i < sw->ncases; i++)
+        if (o->shard_n <= 0 || i % o->shard_n == o->shard_i)
+            ix[m++] = &sw->cases[i];
+    qsort(ix, (size_t)m, sizeof *ix, by_hash);
+    for (int k = 1; k < m; k++)
+        if (!strcmp(ix[k]->hash, ix[k - 1]->hash))
+            (*dup)[ix[k] - sw->cases] = 1;
+    free(ix);
+    return RR_OK;
+}
+
 int rr_sweep_run(rr_sweep *sw, const rr_sweep_opts *o, rr_sweep_stats *stats, rr_diag *d) {
     RR_ASSERT(sw && o && o->dir && o->jobs >= 1);
     RR_ASSERT(sw->hashed);
@@ -549,17 +598,18 @@ int rr_sweep_run(rr_sweep *sw, const rr_sweep_opts *o, rr_sweep_stats *stats, rr
     int *todo = calloc((size_t)(sw->ncases ? sw->ncases : 1), sizeof *todo);
     if (!todo)
         return RR_ENOMEM;
+    unsigned char *dup = NULL;
+    if ((st = mark_duplicates(sw, o, &dup)) != RR_OK) {
+        free(todo);
+        return st;
+    }
     int ntodo = 0;
     for (int i = 0; i < sw->ncases; i++) {
         const rr_sweep_case *cs = &sw->cases[i];
         if (o->shard_n > 0 && i % o->shard_n != o->shard_i)
             continue;
         s->n_mine++;
-        int dup = 0;
-        for (int j = 0; j < i && !dup; j++)
-            dup = !strcmp(sw->cases[j].hash, cs->hash) &&
-                  (o->shard_n <= 0 || j % o->shard_n == o->shard_i);
-        if (dup) {
+        if (dup[i]) {
             s->n_reused++; /* the same input hash as an earlier case: one computation */
             continue;
         }
@@ -569,6 +619,7 @@ int rr_sweep_run(rr_sweep *sw, const rr_sweep_opts *o, rr_sweep_stats *stats, rr
         }
         todo[ntodo++] = i;
     }
+    free(dup);
     run_ctx rc;
     memset(&rc, 0, sizeof rc);
     rc.sw = sw;
@@ -598,6 +649,11 @@ int rr_sweep_run(rr_sweep *sw, const rr_sweep_opts *o, rr_sweep_stats *stats, rr
         st = pool_run(&p, jobs, ntodo, d);
     s->n_run = p.done;
     pthread_mutex_destroy(&p.lock);
+    for (int i = 0; rc.ws && i < jobs; i++) {
+        s->n_sims += rc.ws[i].n_sims;
+        s->sim_cpu_s += rc.ws[i].sim_cpu_s;
+        s->case_cpu_s += rc.ws[i].case_cpu_s;
+    }
     for (int i = 0; rc.ws && i < jobs; i++)
         for (int k = 0; k < 2; k++) {
             rr_scene_free(rc.ws[i].sc[k]);
