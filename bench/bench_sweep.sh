@@ -3,11 +3,15 @@
 #   bash bench/bench_sweep.sh [ROLLREPLAY] [CASES] [SEPARATE]
 # CASES (default 10000) fishhook cases of the default scene (scenes/fishhook.yaml, 6 s each,
 # metrics only) as one sweep on all cores; the same kind of case as SEPARATE (default 200)
-# `simulate` processes under GNU parallel; the in-process cost of one case from a 1-thread sweep
-# of 40 cases; the sweep directory's size per case with --keep none and trajectories; process
-# start-up of `--version` and of `simulate` of a 0.1 s scene against a trivial C program.
+# `simulate` processes under GNU parallel; the sweep directory's size per case with --keep none
+# and trajectories; process start-up of `--version` and of `simulate` of a 0.1 s scene against a
+# trivial C program.
+# The ideal is cases x one case's simulation time / cores, where one case's simulation time is
+# the thread CPU time spent inside rr_simulate, as `sweep --verbose` reports it (stderr): of the
+# big sweep's own cases (their mean), and of a 1-thread sweep of 40 cases for comparison. Nothing
+# else of a case (loading, writing, start-up) is in the ideal.
 # Wall times and CPU times (user+sys of the whole command) both: on a shared machine the wall
-# clock also counts other processes' turns.
+# clock also counts other processes' turns; the load average is printed before and after.
 set -euo pipefail
 RR=$(realpath "${1:-build/rollreplay}")
 N=${2:-10000}
@@ -43,15 +47,24 @@ vary:
   vehicle.ks_scale: {from: 0.6, to: 1.4, n: 40}
 EOF
 
-echo "machine: $cores cores (shared: other processes' load is in the wall times); $(uname -m)"
-read -r w1 c1 < <(measure "$RR" sweep "$tmp/small.yaml" -o "$tmp/small" --jobs 1 --quiet)
-one=$(python3 -c "print($c1 / 40)")
-echo "one case in-process (1-thread sweep of 40 cases, CPU): $(python3 -c "print('%.2f ms' % ($one * 1e3))")"
+# thread CPU ms per rr_simulate call from a --verbose sweep's stderr
+sim_ms() { sed -n 's/.*thread CPU inside rr_simulate .* runs (\([0-9.]*\) ms per run).*/\1/p' "$1"; }
 
-read -r wb cb < <(measure "$RR" sweep "$tmp/big.yaml" -o "$tmp/big" --jobs "$cores" --quiet)
+echo "machine: $cores cores (shared: other processes' load is in the wall times); $(uname -m)"
+echo "load before: $(uptime)"
+read -r w1 c1 < <(measure "$RR" sweep "$tmp/small.yaml" -o "$tmp/small" --jobs 1 --quiet --verbose)
+one_old=$(python3 -c "print($c1 / 40)")
+one_small=$(python3 -c "print($(sim_ms "$tmp/err") / 1e3)")
+echo "1-thread sweep of 40 cases: CPU $c1 s = $(python3 -c "print('%.2f' % ($one_old * 1e3))") ms per case (process, start-up included); inside rr_simulate $(python3 -c "print('%.2f' % ($one_small * 1e3))") ms per case"
+
+read -r wb cb < <(measure "$RR" sweep "$tmp/big.yaml" -o "$tmp/big" --jobs "$cores" --quiet --verbose)
+one=$(python3 -c "print($(sim_ms "$tmp/err") / 1e3)")
 ideal=$(python3 -c "print($cases * $one / $cores)")
 echo "sweep of $cases cases on $cores threads: wall $wb s, CPU $cb s, $(python3 -c "print('%.1f' % ($cases / $wb))") cases/s"
-echo "  ideal (cases x one case / cores) $(python3 -c "print('%.2f' % $ideal)") s: wall ratio $(python3 -c "print('%.2f' % ($wb / $ideal))"), CPU ratio $(python3 -c "print('%.2f' % ($cb / ($cases * $one)))")"
+echo "  one case's simulation (thread CPU inside rr_simulate, mean of these cases): $(python3 -c "print('%.3f' % ($one * 1e3))") ms"
+echo "  ideal (cases x one case's simulation / cores) $(python3 -c "print('%.2f' % $ideal)") s: wall ratio $(python3 -c "print('%.2f' % ($wb / $ideal))"), CPU ratio $(python3 -c "print('%.3f' % ($cb / ($cases * $one)))")"
+echo "  (against the old ideal, 1-thread 40-case process CPU / 40 = $(python3 -c "print('%.2f' % ($one_old * 1e3))") ms: wall ratio $(python3 -c "print('%.2f' % ($wb / ($cases * $one_old / $cores)))"))"
+echo "load after the big sweep: $(uptime)"
 size=$(du -sb "$tmp/big" | cut -f1)
 echo "  sweep directory: $size bytes, $(python3 -c "print('%.0f' % ($size / $cases))") bytes per case (--keep none)"
 

@@ -122,11 +122,34 @@ wait "$pid" 2>/dev/null
 done_before=$(find "$tmp/k/cases" -name summary.json | wc -l)
 [ "$done_before" -ge 5 ] && [ "$done_before" -lt 16 ] || bad "kill half way: $done_before of 16 done"
 [ -e "$tmp/k/results.csv" ] && bad "a killed sweep wrote results.csv"
+# what a SIGKILL between a temp's creation and its rename leaves (rr_wfile's ".NAME.PID.HEX.tmp"):
+# a dead writer's summary temp in a done case and in a missing one, a trajectory temp and a
+# results.csv temp; and a live writer's (a concurrent shard: this sleep's pid), which must stay
+dead=$(sh -c 'echo $$')
+sleep 60 &
+live=$!
+hashes=$(python3 -c "import json; print(' '.join(c['input_hash'] for c in json.load(open('$tmp/k/sweep.json'))['cases']))")
+set -- $hashes
+mkdir -p "$tmp/k/cases/$1" "$tmp/k/cases/${16}" "$tmp/k/cases/${15}"
+: >"$tmp/k/cases/$1/.summary.json.$dead.0123456789abcdef.tmp"
+: >"$tmp/k/cases/${16}/.summary.json.$dead.00000000deadbeef.tmp"
+: >"$tmp/k/cases/${16}/.trajectory.csv.$dead.1111111111111111.tmp"
+: >"$tmp/k/.results.csv.$dead.2222222222222222.tmp"
+: >"$tmp/k/cases/${15}/.summary.json.$live.3333333333333333.tmp"
+ntemps_before=$(find "$tmp/k" -name '.*.tmp' | wc -l)
 run 0 "$RR" sweep "$tmp/kill.yaml" -o "$tmp/k" --resume
 [ "$(ran)" = "$((16 - done_before)) $done_before" ] &&
     ok "resume after SIGKILL ($done_before of 16 done) recomputed only the $((16 - done_before)) missing cases" ||
     bad "resume: $(cat "$tmp/out") (expected $((16 - done_before)) run, $done_before reused)"
 same "$tmp/kref/results.csv" "$tmp/k/results.csv" "killed + resumed: identical results.csv"
+left=$(find "$tmp/k" -name '.*.tmp' | sed "s|$tmp/k/||")
+[ "$left" = "cases/${15}/.summary.json.$live.3333333333333333.tmp" ] &&
+    ok "resume removed the dead writers' temporaries ($((ntemps_before - 1)) planted + any of the kill), kept the live one" ||
+    bad "temporaries after resume: $left"
+grep -q "removed [0-9]* stale temporaries" "$tmp/out" && ok "resume says it removed them" || bad "no removal line: $(cat "$tmp/out")"
+kill "$live" 2>/dev/null
+wait "$live" 2>/dev/null
+rm -f "$tmp/k/cases/${15}/.summary.json.$live.3333333333333333.tmp"
 
 # ---- a changed tyre file invalidates exactly the cases that use it
 mkdir -p "$tmp/ty"

@@ -90,10 +90,11 @@ typedef struct rr_sweep_opts {
 } rr_sweep_opts;
 
 typedef struct rr_sweep_stats {
-    int n_cases;  /* in the sweep */
-    int n_mine;   /* in this shard */
-    int n_run;    /* simulated now */
-    int n_reused; /* complete already (resume), or the same input hash as an earlier case */
+    int n_cases;         /* in the sweep */
+    int n_mine;          /* in this shard */
+    int n_run;           /* simulated now */
+    int n_reused;        /* complete already (resume), or the same input hash as an earlier case */
+    int n_temps_removed; /* --resume / --force: stale temporaries of dead writers removed */
     int n_ok, n_spun_out, n_non_finite, n_error; /* statuses of the cases of this shard */
     double wall_s;
     int n_sims;        /* rr_simulate calls (a search makes several per case) */

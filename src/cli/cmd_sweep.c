@@ -266,6 +266,8 @@ int cmd_sweep(int argc, char **argv) {
                "error %d; %.2f s wall (%.1f cases/s, %d threads)\n",
                sw->spec->name, s.n_cases, shard, s.n_run, s.n_reused, s.n_ok, s.n_spun_out,
                s.n_non_finite, s.n_error, s.wall_s, s.wall_s > 0 ? s.n_run / s.wall_s : 0.0, jobs);
+        if (s.n_temps_removed)
+            printf("  removed %d stale temporaries of killed writers\n", s.n_temps_removed);
         if (shard_n)
             printf("  when every shard is done: rollreplay sweep merge %s\n", dir);
         else

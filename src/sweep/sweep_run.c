@@ -14,9 +14,11 @@
  * at lo and true at hi until hi - lo <= tol, and the threshold is hi, the lowest value seen where
  * it holds ("found"). The criterion is assumed monotonic in the key over the range. The case's
  * summary is the run at the threshold (at to when not reached). */
+#include <dirent.h>
 #include <errno.h>
 #include <math.h>
 #include <pthread.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -550,6 +552,41 @@ int rr_sweep_prepare_dir(const rr_sweep *sw, const rr_sweep_opts *o, rr_diag *d)
     return st;
 }
 
+/* Removes the temporaries (rr_wfile_temp_parse: ".NAME.PID.HEX.tmp") that a killed writer left
+ * in DIR/cases/<hash>/ (hash NULL: in DIR) of the targets in names ("a\0b\0\0"): those whose
+ * writer's pid is no process of this machine any more, never this process's own or a live one
+ * (a concurrent shard may be writing it). Only the directories of this shard's cases are looked
+ * at, so a shard on another machine (whose pid means nothing here) is never disturbed in its own
+ * cases. Returns how many were removed. */
+static int remove_stale_temps(const char *dir, const char *hash, const char *names) {
+    char path[1100];
+    if (hash ? rr_sweep_case_path(path, sizeof path, dir, hash, NULL, NULL)
+             : rr_sweep_dir_path(path, sizeof path, dir, "", NULL))
+        return 0;
+    DIR *dd = opendir(path);
+    if (!dd)
+        return 0;
+    int removed = 0;
+    struct dirent *e;
+    while ((e = readdir(dd))) {
+        char name[256], p[1400];
+        long pid = 0;
+        if (!rr_wfile_temp_parse(e->d_name, name, sizeof name, &pid))
+            continue;
+        int wanted = 0;
+        for (const char *n = names; *n && !wanted; n += strlen(n) + 1)
+            wanted = !strcmp(n, name);
+        if (!wanted || pid <= 0 || pid == (long)getpid())
+            continue;
+        if (!(kill((pid_t)pid, 0) != 0 && errno == ESRCH))
+            continue; /* its writer lives (or is not ours to ask): it may still rename it */
+        if ((size_t)snprintf(p, sizeof p, "%s/%s", path, e->d_name) < sizeof p && unlink(p) == 0)
+            removed++;
+    }
+    closedir(dd);
+    return removed;
+}
+
 static int by_hash(const void *a, const void *b) {
     const rr_sweep_case *x = *(const rr_sweep_case *const *)a,
                         *y = *(const rr_sweep_case *const *)b;
@@ -613,6 +650,9 @@ int rr_sweep_run(rr_sweep *sw, const rr_sweep_opts *o, rr_sweep_stats *stats, rr
             s->n_reused++; /* the same input hash as an earlier case: one computation */
             continue;
         }
+        if (o->resume || o->force)
+            s->n_temps_removed +=
+                remove_stale_temps(o->dir, cs->hash, "summary.json\0trajectory.csv\0");
         if (o->resume && !o->force && complete(cs, o)) {
             s->n_reused++;
             continue;
@@ -620,6 +660,9 @@ int rr_sweep_run(rr_sweep *sw, const rr_sweep_opts *o, rr_sweep_stats *stats, rr
         todo[ntodo++] = i;
     }
     free(dup);
+    if (o->resume || o->force) /* sweep.json is every shard's: only a run of all cases cleans it */
+        s->n_temps_removed += remove_stale_temps(
+            o->dir, NULL, o->shard_n > 0 ? "results.csv\0" : "results.csv\0sweep.json\0");
     run_ctx rc;
     memset(&rc, 0, sizeof rc);
     rc.sw = sw;
