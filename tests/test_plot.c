@@ -358,7 +358,8 @@ static void test_bad_specs(void) {
         {"unknown_key.yaml", RR_EPARSE, 3, "colour", 0},
         {"wrong_type.yaml", RR_EPARSE, 2, "dpi", 0},
         {"bad_stat.yaml", RR_EPARSE, 8, "panels.cycles", 0},
-        {"syntax.yaml", RR_EPARSE, 0, "yaml", 0},
+        {"syntax.yaml", RR_EPARSE, 3, "yaml", 0}, /* libfyaml's own line (was one past it) */
+        {"explicit_key.yaml", RR_EPARSE, 4, "yaml", 0},
         {"missing_run.yaml", RR_ENOTFOUND, 3, "runs.ghost", 1},
         {"empty_trajectory.yaml", RR_EPARSE, 3, "runs.empty", 1},
     };

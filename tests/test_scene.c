@@ -202,6 +202,7 @@ static void test_bad_overrides(void) {
      * override's error names --set, not the scene's line */
     check_bad_override("maneuver.cycles=200", RR_ERANGE, "maneuver.cycles");
     check_bad_override("maneuver.cycles=65", RR_ERANGE, "maneuver.cycles");
+    check_bad_override("maneuver.amplitude_deg=? r:\t:", RR_EPARSE, "maneuver.amplitude_deg");
     /* did you mean: the nearest key of the table by edit distance, with its description */
     const struct {
         const char *ov, *want;
@@ -262,6 +263,9 @@ static void test_bad_files(void) {
     check_bad(B("bad_size.yaml"), RR_ERANGE, 3, "render.size", "bad_size.yaml");
     check_bad(B("bad_vehicle_key.yaml"), RR_EPARSE, 3, "wheelbase", "bad_vehicle.yaml");
     check_bad(B("no_such_scene.yaml"), RR_ENOTFOUND, 0, "", "no_such_scene.yaml");
+    /* an explicit key with a tab before ':' crashed Debian 12's libfyaml (SIGSEGV); refused
+     * before libfyaml sees it, with its line */
+    check_bad(B("explicit_key_tab.yaml"), RR_EPARSE, 3, "", "explicit_key_tab.yaml");
 #undef B
     /* the message reads file:line: key: expected X, got Y */
     rr_scene sc;

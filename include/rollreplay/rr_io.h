@@ -14,6 +14,30 @@
 #include "rr_common.h"
 #include "rr_traj.h"
 
+/* ---------------------------------------------------------------- YAML documents */
+struct fy_document;
+
+/* The first error of a YAML text: 1-based line (0 if unknown), its message ("" if none), and
+ * whether libfyaml reported it (0: rr_yaml_build's own guard refused the text before libfyaml
+ * saw it, and no libfyaml call may be made on that text). */
+typedef struct rr_yaml_error {
+    int line;
+    int from_libfyaml;
+    char msg[256];
+} rr_yaml_error;
+
+/* The one libfyaml document builder of the program (scenes, sweep files, import maps, figure
+ * sets). text must have passed rr_text_check (libfyaml 0.7's directive scanner spins for ever on
+ * a '%' line with a byte that is not UTF-8). It refuses, before libfyaml sees it, the one other
+ * construct the Debian 12 libfyaml (0.7.12) crashes on: an explicit mapping key ('? ' in block
+ * context) followed on its line by a tab before ':' makes fy_parse_cleanup touch freed memory
+ * (a 6-byte scene "? r:\t:" was a SIGSEGV; libfyaml issue #57, fixed upstream after 0.7.12).
+ * rollreplay's files never need explicit keys, so every block-context '? ' indicator is refused,
+ * with its line. Errors are collected, never printed. The document points into text, which must
+ * outlive it. Returns RR_OK with *out set, RR_ENOMEM, or RR_EPARSE with the first error in *e and
+ * *out NULL (a document built with errors is destroyed, never returned). Nullable: e. */
+int rr_yaml_build(const char *text, size_t len, struct fy_document **out, rr_yaml_error *e);
+
 #ifdef __cplusplus
 extern "C" {
 #endif

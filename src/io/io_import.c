@@ -378,8 +378,8 @@ int rr_import_map_load(const char *path, rr_import_map *m, rr_diag *d) {
     if (st != RR_OK)
         return st;
     struct fy_document *fyd = NULL;
-    io_yaml_error ye;
-    if ((st = io_yaml_build(text, len, &fyd, &ye)) != RR_OK) {
+    rr_yaml_error ye;
+    if ((st = rr_yaml_build(text, len, &fyd, &ye)) != RR_OK) {
         if (st == RR_EPARSE)
             rr_diag_set(d, path, ye.line, NULL, "a YAML document", NULL, "%s",
                         ye.msg[0] ? ye.msg : "YAML syntax error");

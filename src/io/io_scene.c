@@ -631,8 +631,8 @@ static void syntax_error_key(const char *text, size_t len, char *out, size_t n) 
  * with errors is refused (libfyaml may return a partial one). */
 static int parse_yaml(ctx *c, const char *file, const char *text, size_t len,
                       struct fy_document **out) {
-    io_yaml_error e;
-    int st = io_yaml_build(text, len, out, &e);
+    rr_yaml_error e;
+    int st = rr_yaml_build(text, len, out, &e);
     if (st != RR_EPARSE)
         return st;
     int line = e.line;
@@ -640,8 +640,8 @@ static int parse_yaml(ctx *c, const char *file, const char *text, size_t len,
         line = 0; /* a one-line value: the line says nothing */
     /* name the key the error is in, where there is one */
     char inkey[160] = "";
-    if (strcmp(file, "--set") != 0)
-        syntax_error_key(text, len, inkey, sizeof inkey);
+    if (strcmp(file, "--set") != 0 && e.from_libfyaml)
+        syntax_error_key(text, len, inkey, sizeof inkey); /* never on text the guard refused */
     return err(c, RR_EPARSE, file, line, inkey[0] ? inkey : NULL, NULL, NULL,
                e.msg[0] ? e.msg : "YAML syntax error");
 }

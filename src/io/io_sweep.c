@@ -592,15 +592,15 @@ int rr_sweep_spec_load(const char *path, rr_sweep_spec *sp, rr_diag *d) {
     rr_diag_clear(d);
     snprintf(sp->path, sizeof sp->path, "%s", path);
     sctx c = {sp, d, sp->path};
-    /* checked text only (io_yaml_read, io_yaml_build): libfyaml must never see bad bytes */
+    /* checked text only (io_yaml_read, rr_yaml_build): libfyaml must never see bad bytes */
     char *text = NULL;
     size_t len = 0;
     int st = io_yaml_read(path, "a sweep file", &text, &len, d);
     if (st == RR_OK)
         st = rr_file_sha256(path, sp->sha256, d);
     struct fy_document *fyd = NULL;
-    io_yaml_error ye;
-    if (st == RR_OK && (st = io_yaml_build(text, len, &fyd, &ye)) == RR_EPARSE)
+    rr_yaml_error ye;
+    if (st == RR_OK && (st = rr_yaml_build(text, len, &fyd, &ye)) == RR_EPARSE)
         st = fail(&c, RR_EPARSE, ye.line, NULL, NULL, NULL,
                   ye.msg[0] ? ye.msg : "YAML syntax error");
     if (st == RR_OK)

@@ -270,7 +270,8 @@ static int finish(tir_parser *tp) {
 
     /* equation set */
     if (tp->fittyp_line) {
-        int ft = (int)tp->fittyp;
+        /* range first: converting a double outside int's range (1e99) is undefined */
+        int ft = tp->fittyp >= 0 && tp->fittyp <= 100 ? (int)tp->fittyp : -1;
         snprintf(buf, sizeof buf, "%.17g", tp->fittyp);
         if ((double)ft != tp->fittyp || !(ft == 6 || ft == 21 || ft == 61 || ft == 62))
             return fail(tp, RR_EPARSE, tp->fittyp_line, "FITTYP",

@@ -51,11 +51,56 @@ struct fy_diag *io_yaml_quiet(struct fy_parse_cfg *cfg) {
     return diag;
 }
 
-int io_yaml_build(const char *text, size_t len, struct fy_document **out, io_yaml_error *e) {
+/* The first explicit mapping key indicator in block context: a line whose first token, after
+ * its indentation and any "- " sequence entries, is '?' followed by a blank or the line's end.
+ * Returns its 1-based line and column, or 0. (A literal block scalar whose text has such a line
+ * is refused too: rollreplay's files have none.) */
+static int explicit_key(const char *t, size_t n, int *line, int *col) {
+    int ln = 1;
+    for (size_t i = 0; i < n; ln++) {
+        size_t s = i;
+        for (;;) {
+            while (i < n && t[i] == ' ')
+                i++;
+            if (i + 1 < n && t[i] == '-' && (t[i + 1] == ' ' || t[i + 1] == '\t')) {
+                i++;
+                while (i < n && (t[i] == ' ' || t[i] == '\t'))
+                    i++;
+                continue;
+            }
+            break;
+        }
+        if (i < n && t[i] == '?' &&
+            (i + 1 == n || t[i + 1] == ' ' || t[i + 1] == '\t' || t[i + 1] == '\r' ||
+             t[i + 1] == '\n')) {
+            *line = ln;
+            *col = (int)(i - s) + 1;
+            return 1;
+        }
+        while (i < n && t[i] != '\n')
+            i++;
+        i++;
+    }
+    return 0;
+}
+
+int rr_yaml_build(const char *text, size_t len, struct fy_document **out, rr_yaml_error *e) {
     *out = NULL;
     if (e) {
         e->line = 0;
+        e->from_libfyaml = 0;
         e->msg[0] = '\0';
+    }
+    int kl, kc;
+    if (explicit_key(text, len, &kl, &kc)) {
+        if (e) {
+            e->line = kl;
+            snprintf(e->msg, sizeof e->msg,
+                     "an explicit mapping key ('? ' at column %d) is not used in rollreplay's "
+                     "files: write `key: value`",
+                     kc);
+        }
+        return RR_EPARSE;
     }
     struct fy_parse_cfg cfg;
     struct fy_diag *diag = io_yaml_quiet(&cfg);
@@ -68,6 +113,7 @@ int io_yaml_build(const char *text, size_t len, struct fy_document **out, io_yam
     if (!fyd || de) {
         if (e) {
             e->line = de ? de->line : 0;
+            e->from_libfyaml = 1;
             snprintf(e->msg, sizeof e->msg, "%s", de && de->msg ? de->msg : "");
         }
         if (fyd)

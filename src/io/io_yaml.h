@@ -8,19 +8,14 @@
 #include <stddef.h>
 
 #include "rollreplay/rr_common.h"
+#include "rollreplay/rr_io.h"
 
 struct fy_diag;
 struct fy_document;
 struct fy_node;
 struct fy_parse_cfg;
 
-/* libfyaml's first error: 1-based line (0 if unknown) and its message ("" if none). */
-typedef struct io_yaml_error {
-    int line;
-    char msg[256];
-} io_yaml_error;
-
-/* Reads a YAML file as text for io_yaml_build: a missing file is RR_ENOTFOUND and an unreadable
+/* Reads a YAML file as text for rr_yaml_build (rr_io.h): a missing file is RR_ENOTFOUND and an unreadable
  * one RR_EIO ("cannot open: <errno text>"), a directory RR_EIO (expected `what`, got "a
  * directory"), an empty file RR_EPARSE (expected "a YAML mapping", got "an empty file"); then
  * rr_text_load's checks (size, UTF-8: RR_EPARSE with line and column). Each names the file in d.
@@ -31,13 +26,6 @@ int io_yaml_read(const char *path, const char *what, char **text, size_t *len, r
  * printed (the caller destroys it with fy_diag_destroy after the parser or document). NULL when
  * out of memory. */
 struct fy_diag *io_yaml_quiet(struct fy_parse_cfg *cfg);
-
-/* Builds a document from len bytes that rr_text_check has passed (libfyaml's directive scanner
- * spins for ever on a '%' line with a byte that is not UTF-8: it must never see unchecked
- * text). The document points into text, which must outlive it. Returns RR_OK with *out set,
- * RR_ENOMEM, or RR_EPARSE with the first error in *e and *out NULL (a document built with errors
- * is destroyed, never returned). Nullable: e. */
-int io_yaml_build(const char *text, size_t len, struct fy_document **out, io_yaml_error *e);
 
 /* RR_OK when the document's root is a mapping, else RR_EPARSE naming file, the root's line and
  * what it is in d. Nullable: fyd (an empty document), d. */

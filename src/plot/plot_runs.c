@@ -77,10 +77,8 @@ static void scene_name(const char *path, char *out, size_t n) {
     size_t len = 0;
     if (rr_text_load(path, RR_TEXT_MAX_BYTES, &text, &len, NULL) != RR_OK)
         return;
-    struct fy_parse_cfg cfg = {0};
-    cfg.flags = FYPCF_QUIET;
-    struct fy_document *doc = fy_document_build_from_string(&cfg, text, len);
-    if (!doc) {
+    struct fy_document *doc = NULL;
+    if (rr_yaml_build(text, len, &doc, NULL) != RR_OK) {
         free(text);
         return;
     }

@@ -12,6 +12,7 @@
 #include <libfyaml.h>
 
 #include "plot_internal.h"
+#include "rollreplay/rr_io.h"
 #include "rollreplay/rr_parse.h"
 #include "rollreplay/rr_plot.h"
 
@@ -661,15 +662,6 @@ static int parse_root(ctx *c, rr_plot_set *s, struct fy_node *root) {
 }
 
 /* libfyaml's collected syntax errors -> rr_diag */
-static void syntax_error(ctx *c, struct fy_diag *diag) {
-    void *it = NULL;
-    struct fy_diag_error *e = diag ? fy_diag_errors_iterate(diag, &it) : NULL;
-    if (e)
-        rr_diag_set(c->d, c->file, e->line + 1, "yaml", "valid YAML", NULL, "%s", e->msg);
-    else
-        rr_diag_set(c->d, c->file, 0, "yaml", "a readable YAML file", NULL, NULL);
-}
-
 int rr_plot_set_load(const char *path, rr_plot_set *s, rr_diag *d) {
     ctx c = {path, d};
     rr_diag_clear(d);
@@ -687,28 +679,16 @@ int rr_plot_set_load(const char *path, rr_plot_set *s, rr_diag *d) {
     int tst = rr_text_load(path, RR_TEXT_MAX_BYTES, &text, &len, d);
     if (tst != RR_OK)
         return tst;
-    struct fy_diag_cfg dc;
-    fy_diag_cfg_default(&dc);
-    dc.fp = NULL;
-    dc.output_fn = NULL;
-    dc.level = FYET_ERROR;
-    struct fy_diag *diag = fy_diag_create(&dc);
-    if (diag)
-        fy_diag_set_collect_errors(diag, true);
-    struct fy_parse_cfg cfg = {0};
-    cfg.flags = FYPCF_QUIET | FYPCF_COLLECT_DIAG;
-    cfg.diag = diag;
-    struct fy_document *doc = fy_document_build_from_string(&cfg, text, len);
-    int rc;
-    if (!doc) {
-        syntax_error(&c, diag);
-        rc = RR_EPARSE;
-    } else {
+    struct fy_document *doc = NULL;
+    rr_yaml_error ye;
+    int rc = rr_yaml_build(text, len, &doc, &ye);
+    if (rc == RR_EPARSE) {
+        rr_diag_set(d, path, ye.line, "yaml", "valid YAML", NULL, "%s",
+                    ye.msg[0] ? ye.msg : "YAML syntax error");
+    } else if (rc == RR_OK) {
         rc = parse_root(&c, s, fy_document_root(doc));
         fy_document_destroy(doc); /* before the text it points into */
     }
-    if (diag)
-        fy_diag_destroy(diag);
     free(text);
     return rc;
 }

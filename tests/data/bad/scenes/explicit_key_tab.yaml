@@ -1,0 +1,3 @@
+name: explicit_key
+maneuver:
+  ? type:	:
