@@ -15,8 +15,8 @@ struct fy_document;
 struct fy_node;
 struct fy_parse_cfg;
 
-/* Reads a YAML file as text for rr_yaml_build (rr_io.h): a missing file is RR_ENOTFOUND and an unreadable
- * one RR_EIO ("cannot open: <errno text>"), a directory RR_EIO (expected `what`, got "a
+/* Reads a YAML file as text for rr_yaml_build (rr_io.h): a missing file is RR_ENOTFOUND and an
+ * unreadable one RR_EIO ("cannot open: <errno text>"), a directory RR_EIO (expected `what`, got "a
  * directory"), an empty file RR_EPARSE (expected "a YAML mapping", got "an empty file"); then
  * rr_text_load's checks (size, UTF-8: RR_EPARSE with line and column). Each names the file in d.
  * On RR_OK the caller frees *text. Nullable: len, d. */
