@@ -96,6 +96,16 @@ expect_err "fishhook.yaml is estimated to take 161 GiB of memory \(360000001 sam
 check "run: the simulation budget too" 2 "$RR" run "$SCENE" -o "$tmp/big" --quiet --max-samples 10
 expect_err "more than the budget of 10;"
 
+# the mesh import limits are in the one limits table: the same parser and words
+check "--mesh-memory junk" 2 "$RR" render tests/data/good/traj_partial_crlf.csv -o "$tmp/mm" --mesh-memory 2048abc
+expect_err "^rollreplay: --mesh-memory: expected MiB, an integer 16..1048576, got '2048abc'"
+check "--mesh-cpu overflowing" 2 "$RR" run "$SCENE" -o "$tmp/mm" --mesh-cpu 99999999999999999999
+expect_err "^rollreplay: --mesh-cpu: expected seconds, an integer 1..86400"
+[ -e "$tmp/mm" ] && bad "a refused option created $tmp/mm"
+"$RR" render --help | grep -q -- "--mesh-cpu S        CPU seconds a mesh import may take (default 60)" &&
+    grep -q '| CPU time of a mesh import | 60 s | `--mesh-cpu S` |' docs/budgets.md &&
+    ok "--mesh-cpu: --help and docs/budgets.md from the table" || bad "--mesh-cpu help or docs"
+
 # a header-only trajectory says so
 printf 't_s,phi_rad\n' > "$tmp/header_only.csv"
 check "header-only trajectory" 2 "$RR" render "$tmp/header_only.csv" -o "$tmp/ho" --size 64x48 --quiet

@@ -3,6 +3,7 @@
 #include <float.h>
 #include <limits.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "rollreplay/rr_budget.h"
@@ -140,7 +141,51 @@ static void test_budget(void) {
     RR_CHECK(rr_budget_check_memory(&bu, 160e9, "s.yaml", "x", &d) == RR_OK);
 }
 
+/* the one limits table: each default, written as an option value, parses to rr_budget_default's
+ * value; junk, overflow and out-of-range values are refused; docs/budgets.md is the table's */
+static void test_limits(void) {
+    rr_budget def, b;
+    rr_budget_default(&def);
+    RR_CHECK(def.mesh_mib == 2048 && def.mesh_cpu_s == 60);
+    for (int k = 0; k < RR_LIMIT_COUNT; k++) {
+        const rr_limit *l = rr_limit_get((rr_limit_id)k);
+        RR_CHECK(l && rr_limit_find(l->option) == l);
+        memset(&b, 0, sizeof b);
+        RR_CHECK_MSG(rr_budget_set(&b, (rr_limit_id)k, l->def_arg) == RR_OK, "%s %s", l->option,
+                     l->def_arg);
+        RR_CHECK_MSG(b.max_frames == (k == RR_LIMIT_FRAMES ? def.max_frames : 0) &&
+                         b.max_pixels == (k == RR_LIMIT_PIXELS ? def.max_pixels : 0) &&
+                         b.max_rows == (k == RR_LIMIT_ROWS ? def.max_rows : 0) &&
+                         b.max_samples == (k == RR_LIMIT_SAMPLES ? def.max_samples : 0) &&
+                         b.max_memory == (k == RR_LIMIT_MEMORY ? def.max_memory : 0) &&
+                         b.mesh_mib == (k == RR_LIMIT_MESH_MEMORY ? def.mesh_mib : 0) &&
+                         b.mesh_cpu_s == (k == RR_LIMIT_MESH_CPU ? def.mesh_cpu_s : 0),
+                     "%s: the table's default %s is not rr_budget_default's", l->option,
+                     l->def_arg);
+        /* a default in the docs column starts with the option's default */
+        RR_CHECK_MSG(k == RR_LIMIT_MEMORY || !strncmp(l->def, l->def_arg, strlen(l->def_arg)),
+                     "%s: docs say %s, default %s", l->option, l->def, l->def_arg);
+        static const char *const junk[] = {"",   "1e999", "12abc", "99999999999999999999",
+                                           "-5", " 7",    "0x10",  "nan"};
+        for (size_t j = 0; j < sizeof junk / sizeof junk[0]; j++) {
+            if (k == RR_LIMIT_MEMORY && j == 3)
+                continue; /* 1e20 bytes is a size (refused only above 1e30) */
+            rr_budget_default(&b);
+            RR_CHECK_MSG(rr_budget_set(&b, (rr_limit_id)k, junk[j]) != RR_OK, "%s '%s' accepted",
+                         l->option, junk[j]);
+            RR_CHECK(!memcmp(&b, &def, sizeof b));
+        }
+    }
+    RR_CHECK(rr_budget_set(&b, RR_LIMIT_MESH_MEMORY, "15") == RR_ERANGE);
+    RR_CHECK(rr_budget_set(&b, RR_LIMIT_MESH_MEMORY, "256") == RR_OK && b.mesh_mib == 256);
+    RR_CHECK(rr_budget_set(&b, RR_LIMIT_MESH_CPU, "86401") == RR_ERANGE);
+    RR_CHECK(rr_budget_set(&b, RR_LIMIT_MEMORY, "8G") == RR_OK && b.max_memory == 8589934592.0);
+    RR_CHECK(rr_limit_find("--max-nothing") == NULL);
+    free(rr_test_generated_doc("docs/budgets.md", rr_budget_doc_write, "test_parse"));
+}
+
 int main(void) {
+    RR_RUN(test_limits);
     RR_RUN(test_budget);
     RR_RUN(test_utf8);
     RR_RUN(test_double);

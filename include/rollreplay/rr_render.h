@@ -12,6 +12,7 @@
 #ifndef RR_RENDER_H
 #define RR_RENDER_H
 
+#include "rr_budget.h"
 #include "rr_common.h"
 #include "rr_hud.h"
 #include "rr_view.h"
@@ -60,8 +61,9 @@ typedef struct rr_mesh_opts {
     int import_in_process; /* 1: no child (benchmarks, debuggers; trusted files only) */
 } rr_mesh_opts;
 
-#define RR_MESH_IMPORT_MIB 2048
-#define RR_MESH_IMPORT_CPU_S 60
+/* the limits table's defaults (rr_budget.h, docs/budgets.md) */
+#define RR_MESH_IMPORT_MIB RR_BUDGET_MESH_MIB
+#define RR_MESH_IMPORT_CPU_S RR_BUDGET_MESH_CPU_S
 
 void rr_mesh_opts_default(rr_mesh_opts *o);
 /* Parses an axes name as above into 3 axis codes (0 +x, 1 -x, 2 +y, 3 -y, 4 +z, 5 -z: the file

@@ -71,19 +71,22 @@ void rr_cli_progress_finish(rr_cli_progress *p, double done);
 int rr_cli_time_range(const char *s, double *ta, double *tb);
 int rr_cli_bad_value(const char *cmd, const char *opt, const char *val, const char *expected);
 
-/* The budget options (rr_budget.h) a command takes: --max-frames, --max-pixels, --max-rows,
- * --max-samples, --max-memory, each allowed where its bit is in which. argv[*i] is the option;
- * its value is argv[*i + 1] (then *i is advanced). Returns -1 when argv[*i] is none of them, 0
- * when it was taken, else the exit status 2 (message printed). */
+/* The budget options (rr_budget.h's one limits table) a command takes: --max-frames,
+ * --max-pixels, --max-rows, --max-samples, --max-memory, --mesh-memory, --mesh-cpu, each allowed
+ * where its bit (1 << its rr_limit_id) is in which. argv[*i] is the option; its value is
+ * argv[*i + 1] (then *i is advanced). Returns -1 when argv[*i] is none of them, 0 when it was
+ * taken, else the exit status 2 (message printed, in the table's words). */
 enum {
     RR_CLI_BUDGET_FRAMES = 1,
     RR_CLI_BUDGET_PIXELS = 2,
     RR_CLI_BUDGET_ROWS = 4,
     RR_CLI_BUDGET_SAMPLES = 8,
-    RR_CLI_BUDGET_MEMORY = 16
+    RR_CLI_BUDGET_MEMORY = 16,
+    RR_CLI_BUDGET_MESH_MEMORY = 32,
+    RR_CLI_BUDGET_MESH_CPU = 64
 };
 int rr_cli_budget_option(int argc, char **argv, int *i, unsigned which, struct rr_budget *b);
-/* The --help lines of those options. */
+/* The --help lines of those options, from the table. */
 void rr_cli_budget_usage(FILE *f, unsigned which);
 
 /* SIGINT / SIGTERM ask a long command to stop after the frame (or case) in hand: the handler

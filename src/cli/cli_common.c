@@ -120,56 +120,38 @@ int rr_cli_bad_value(const char *cmd, const char *opt, const char *val, const ch
 
 int rr_cli_budget_option(int argc, char **argv, int *i, unsigned which, rr_budget *b) {
     const char *o = argv[*i];
-    unsigned bit = !strcmp(o, "--max-frames")    ? RR_CLI_BUDGET_FRAMES
-                   : !strcmp(o, "--max-pixels")  ? RR_CLI_BUDGET_PIXELS
-                   : !strcmp(o, "--max-rows")    ? RR_CLI_BUDGET_ROWS
-                   : !strcmp(o, "--max-samples") ? RR_CLI_BUDGET_SAMPLES
-                   : !strcmp(o, "--max-memory")  ? RR_CLI_BUDGET_MEMORY
-                                                 : 0u;
-    if (!(bit & which))
+    int id = -1;
+    for (int k = 0; k < RR_LIMIT_COUNT; k++)
+        if (!strcmp(o, rr_limit_get((rr_limit_id)k)->option))
+            id = k;
+    if (id < 0 || !((1u << id) & which))
         return -1;
+    const rr_limit *l = rr_limit_get((rr_limit_id)id);
     if (*i + 1 >= argc)
         return rr_cli_bad_value(NULL, o, NULL, "a value");
     const char *v = argv[++*i];
-    long n = 0;
-    if (bit == RR_CLI_BUDGET_MEMORY) {
-        if (rr_budget_parse_bytes(v, &b->max_memory) != RR_OK)
-            return rr_cli_bad_value(NULL, o, v, "a size > 0 in bytes, e.g. 8G, 512M");
-        return 0;
-    }
-    if (rr_parse_long(v, 1, bit == RR_CLI_BUDGET_PIXELS ? 8192L * 8192L : 2000000000L, &n) != RR_OK)
-        return rr_cli_bad_value(NULL, o, v,
-                                bit == RR_CLI_BUDGET_PIXELS ? "a pixel count 1..67108864"
-                                                            : "a whole number 1..2000000000");
-    if (bit == RR_CLI_BUDGET_FRAMES)
-        b->max_frames = n;
-    else if (bit == RR_CLI_BUDGET_PIXELS)
-        b->max_pixels = n;
-    else if (bit == RR_CLI_BUDGET_ROWS)
-        b->max_rows = n;
-    else
-        b->max_samples = n;
+    if (rr_budget_set(b, (rr_limit_id)id, v) != RR_OK)
+        return rr_cli_bad_value(NULL, o, v, l->expected);
     return 0;
 }
 
 void rr_cli_budget_usage(FILE *f, unsigned which) {
-    if (which & RR_CLI_BUDGET_FRAMES)
-        fprintf(f, "  --max-frames N      refuse a render of more than N frames (default %ld)\n",
-                RR_BUDGET_FRAMES);
-    if (which & RR_CLI_BUDGET_PIXELS)
-        fprintf(f, "  --max-pixels N      refuse frames of more than N pixels (default %lld)\n",
-                RR_BUDGET_PIXELS);
-    if (which & RR_CLI_BUDGET_ROWS)
-        fprintf(f, "  --max-rows N        refuse a trajectory of more than N rows (default %ld)\n",
-                RR_BUDGET_ROWS);
-    if (which & RR_CLI_BUDGET_SAMPLES)
-        fprintf(f,
-                "  --max-samples N     refuse a simulation of more than N output samples\n"
-                "                      (default %ld)\n",
-                RR_BUDGET_SAMPLES);
-    if (which & RR_CLI_BUDGET_MEMORY)
-        fprintf(f,
-                "  --max-memory SIZE   refuse a run estimated to need more memory (default 4G)\n");
+    for (int k = 0; k < RR_LIMIT_COUNT; k++) {
+        if (!((1u << k) & which))
+            continue;
+        const rr_limit *l = rr_limit_get((rr_limit_id)k);
+        char head[40];
+        snprintf(head, sizeof head, "%s %s", l->option, l->arg);
+        fprintf(f, "  %-19s ", head);
+        /* the help's lines, the continuations indented; the default after the last */
+        const char *p = l->help;
+        const char *nl;
+        while ((nl = strchr(p, '\n'))) {
+            fprintf(f, "%.*s\n%22s", (int)(nl - p), p, "");
+            p = nl + 1;
+        }
+        fprintf(f, "%s%s(default %s)\n", p, *p ? " " : "", l->def_arg);
+    }
 }
 
 /* ---------------------------------------------------------------- signals */

@@ -67,9 +67,6 @@ static void usage_options(FILE *f) {
             "  --mesh-units U      m (default), mm, cm or in, with --mesh-placement own\n"
             "  --mesh-budget N     simplify the body to at most N triangles (default 12000;\n"
             "                      0: never)\n"
-            "  --mesh-memory MIB   address space a mesh import may add (default 2048); mesh\n"
-            "                      files are read in a child process under these limits\n"
-            "  --mesh-cpu S        CPU seconds a mesh import may take (default 60)\n"
             "  --body-color C      paint of body parts without a colour: R,G,B or #rrggbb\n"
             "  --no-wheels         draw no wheels (a body mesh with its own)\n"
             "  --video FILE        also encode FILE (.mp4, .webm, .gif) with ffmpeg\n"
@@ -95,7 +92,8 @@ static void usage_options(FILE *f) {
             "  --time-limit T      with --slurm: each job's Slurm time limit (e.g. 00:30:00)\n"
             "  --quiet             no progress lines\n");
     rr_cli_budget_usage(f, RR_CLI_BUDGET_FRAMES | RR_CLI_BUDGET_PIXELS | RR_CLI_BUDGET_ROWS |
-                               RR_CLI_BUDGET_SAMPLES | RR_CLI_BUDGET_MEMORY);
+                               RR_CLI_BUDGET_SAMPLES | RR_CLI_BUDGET_MEMORY |
+                               RR_CLI_BUDGET_MESH_MEMORY | RR_CLI_BUDGET_MESH_CPU);
     fprintf(f, "Ctrl-C (SIGINT) or SIGTERM finishes the frame being written, stops ffmpeg,\n"
                "removes temporary files and exits 130 / 143; --resume continues from there.\n");
 }
@@ -140,7 +138,8 @@ static int parse_args(int argc, char **argv, int is_run, render_args *a) {
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
         int bo = rr_cli_budget_option(argc, argv, &i,
                                       RR_CLI_BUDGET_FRAMES | RR_CLI_BUDGET_PIXELS |
-                                          RR_CLI_BUDGET_MEMORY |
+                                          RR_CLI_BUDGET_MEMORY | RR_CLI_BUDGET_MESH_MEMORY |
+                                          RR_CLI_BUDGET_MESH_CPU |
                                           (is_run ? RR_CLI_BUDGET_SAMPLES : RR_CLI_BUDGET_ROWS),
                                       &ro->budget);
         if (bo >= 0) {
@@ -291,14 +290,6 @@ static int parse_args(int argc, char **argv, int is_run, render_args *a) {
                 (ro->mesh_max_triangles > 0 && ro->mesh_max_triangles < 100))
                 return rr_cli_bad_value(NULL, o, v, "0 or a triangle count >= 100");
             a->given |= RR_REPLAY_GIVEN_MESH_BUDGET;
-        } else if (!strcmp(o, "--mesh-memory")) {
-            NEED_VALUE();
-            if (rr_parse_int(v, 16, 1048576, &ro->mesh_import_mib) != RR_OK)
-                return rr_cli_bad_value(NULL, o, v, "MiB, an integer 16..1048576");
-        } else if (!strcmp(o, "--mesh-cpu")) {
-            NEED_VALUE();
-            if (rr_parse_int(v, 1, 86400, &ro->mesh_import_cpu_s) != RR_OK)
-                return rr_cli_bad_value(NULL, o, v, "seconds, an integer 1..86400");
         } else if (!strcmp(o, "--body-color")) {
             NEED_VALUE();
             float rgb[3];
@@ -416,6 +407,8 @@ static int parse_args(int argc, char **argv, int is_run, render_args *a) {
                                 "--slurm N as well");
     if (a->slurm && (ro->shard_count || ro->frame_first >= 0))
         return rr_cli_bad_value(NULL, "--slurm", "", "no --shard or --frames with it");
+    ro->mesh_import_mib = (int)ro->budget.mesh_mib; /* the limits table's range: fits an int */
+    ro->mesh_import_cpu_s = (int)ro->budget.mesh_cpu_s;
     a->argc = argc;
     a->argv = argv;
     a->is_run = is_run;
