@@ -4,7 +4,9 @@
  * as "rollreplay render" does; frames in OUT/pipelined/frames).
  *
  * usage: bench_render [--frames N] [--repeat R] [--out DIR] [--body-mesh F --wheel-mesh F]
- *                     [--png-level N] [--quick]
+ *                     [--png-level N] [--quick] [--config WxH,MSAA,SHADOWS]...
+ * (--config, up to 8 times, replaces the default configurations, e.g. --config 1280x720,4,0 for
+ * MSAA without shadows)
  * Configurations: 1280x720 and 1920x1080 with 4x MSAA, shadows and HUD; 1280x720 with MSAA and
  * shadows off. Each is repeated R times and the best run is reported (the machine is shared).
  * The scene: a fishhook-like trajectory of the default vehicle, chase camera and side inset. */
@@ -198,7 +200,9 @@ static int run_cfg(const bench_cfg *c, const rr_view *v, const char *body, const
 }
 
 int main(int argc, char **argv) {
-    int frames = 60, repeat = 3, level = 1, quick = 0;
+    int frames = 60, repeat = 3, level = 1, quick = 0, nuser = 0;
+    bench_cfg user[8];
+    char user_name[8][64];
     const char *out = "build-bench-out", *body = NULL, *wheel = NULL;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--frames") && i + 1 < argc)
@@ -215,9 +219,20 @@ int main(int argc, char **argv) {
             level = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--quick"))
             quick = 1;
-        else {
+        else if (!strcmp(argv[i], "--config") && i + 1 < argc && nuser < 8) {
+            bench_cfg *c = &user[nuser];
+            if (sscanf(argv[++i], "%dx%d,%d,%d", &c->w, &c->h, &c->msaa, &c->shadows) != 4 ||
+                c->w < 16 || c->h < 16) {
+                fprintf(stderr, "bench_render: --config WxH,MSAA,SHADOWS (e.g. 1280x720,4,0)\n");
+                return 2;
+            }
+            snprintf(user_name[nuser], sizeof user_name[nuser], "%dx%d msaa%d%s hud", c->w, c->h,
+                     c->msaa, c->shadows ? " shadows" : " no-shadows");
+            c->name = user_name[nuser++];
+        } else {
             fprintf(stderr, "usage: bench_render [--frames N] [--repeat R] [--out DIR] "
-                            "[--body-mesh F] [--wheel-mesh F] [--png-level N] [--quick]\n");
+                            "[--body-mesh F] [--wheel-mesh F] [--png-level N] [--quick] "
+                            "[--config WxH,MSAA,SHADOWS]...\n");
             return 2;
         }
     }
@@ -237,6 +252,11 @@ int main(int argc, char **argv) {
                                      {"1920x1080 msaa4 shadows hud", 1920, 1080, 4, 1},
                                      {"1280x720 no-msaa no-shadows hud", 1280, 720, 0, 0}};
     int ncfg = quick ? 1 : 3;
+    const bench_cfg *cfg = cfgs;
+    if (nuser) {
+        cfg = user;
+        ncfg = nuser;
+    }
     rr_render_info info;
     memset(&info, 0, sizeof info);
     printf("%-33s %7s %7s %7s %7s %7s | %7s %7s %9s %9s %7s %6s\n", "configuration", "shadow",
@@ -248,9 +268,9 @@ int main(int argc, char **argv) {
         bench_res best;
         for (int rep = 0; rep < repeat; rep++) {
             bench_res res;
-            int st = run_cfg(&cfgs[k], &v, body, wheel, frames, &ej, &res, &info);
+            int st = run_cfg(&cfg[k], &v, body, wheel, frames, &ej, &res, &info);
             if (st) {
-                fprintf(stderr, "bench_render: %s: %s\n", cfgs[k].name, rr_strerror(st));
+                fprintf(stderr, "bench_render: %s: %s\n", cfg[k].name, rr_strerror(st));
                 return 2;
             }
             /* best of the repeats, figure by figure (other processes only ever slow a run) */
@@ -272,7 +292,7 @@ int main(int argc, char **argv) {
         /* ratio: pipelined frame time over drawing time (drawing = render + overlay) */
         double ratio = (1e3 / best.pipelined_fps) / best.draw_ms;
         printf("%-33s %7.1f %7.1f %7.1f %7.1f %7.1f | %7.1f %7.1f %9.1f %9.1f %7.1f %6.2f\n",
-               cfgs[k].name, best.shadow, best.main_, best.readback, best.overlay, best.encode,
+               cfg[k].name, best.shadow, best.main_, best.readback, best.overlay, best.encode,
                best.draw_ms, best.draw_cpu_ms, best.serial_fps, best.pipelined_fps,
                best.pipe_cpu_ms, ratio);
         fflush(stdout);

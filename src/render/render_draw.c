@@ -38,7 +38,8 @@ typedef struct gpu_mesh {
 
 typedef struct prog_loc {
     GLint model, normal_mat, vp, light_vp, eye, sun_dir, sun_color, sky_amb, ground_amb, fog,
-        shadow, shadow_on, shadow_bias, tint, tint_amount, emissive, gloss, inv_vp, origin;
+        shadow, shadow_on, shadow_bias, tint, tint_amount, emissive, gloss, inv_vp, origin,
+        half_width, pix_world;
 } prog_loc;
 
 struct rr_renderer {
@@ -61,10 +62,11 @@ struct rr_renderer {
     double main_vp[16];
     int inset_x, inset_y, inset_w, inset_h; /* top-left origin */
     double sun_dir[3];
-    double mesh_radius;            /* vehicle bounding radius for the shadow fit */
-    double body_lo[3], body_hi[3]; /* placed body's box, vehicle axes at rest */
-    int vbox[4];                   /* the free area chosen from o.view_box (w = 0: none) */
-    rr_frame ghost;                /* second run's vehicle (rr_render_set_ghost) */
+    double mesh_radius;              /* vehicle bounding radius for the shadow fit */
+    double body_lo[3], body_hi[3];   /* placed body's box, vehicle axes at rest */
+    double wheel_lo[3], wheel_hi[3]; /* the wheel mesh's box */
+    int vbox[4];                     /* the free area chosen from o.view_box (w = 0: none) */
+    rr_frame ghost;                  /* second run's vehicle (rr_render_set_ghost) */
     int has_ghost;
 };
 
@@ -135,6 +137,8 @@ static void locate(GLuint p, prog_loc *l) {
     l->gloss = glGetUniformLocation(p, "uGloss");
     l->inv_vp = glGetUniformLocation(p, "uInvVP");
     l->origin = glGetUniformLocation(p, "uOrigin");
+    l->half_width = glGetUniformLocation(p, "uHalfWidth");
+    l->pix_world = glGetUniformLocation(p, "uPixWorld");
 }
 
 /* interleaved position / normal / colour layout (9 floats) */
@@ -285,7 +289,10 @@ static int rcf_zone(double rcf, double rcf_static) {
 }
 
 /* the path driven so far: a ribbon on the road along the trajectory's x, y, coloured by the RCF
- * zone at each sample (green safe, amber marginal, red below zero) */
+ * zone at each sample (green safe, amber marginal, red below zero). Each sample gives two
+ * vertices at its centreline point with the normal and the side (+1, -1) in the normal's slot:
+ * the path shader widens the strip by a few pixels and antialiases its edges (PATH_HALF_WIDTH) */
+#define PATH_HALF_WIDTH 0.09
 static int make_path(rr_renderer *r, const rr_view *v) {
     const rr_traj *tr = v->traj;
     int n = tr->nrows;
@@ -296,7 +303,7 @@ static int make_path(rr_renderer *r, const rr_view *v) {
         return RR_ENOMEM;
     const double *x = tr->col[RR_CH_x], *y = tr->col[RR_CH_y];
     const double *rcf = tr->present[RR_CH_rcf] ? tr->col[RR_CH_rcf] : NULL;
-    const double half = 0.09, z = 0.006;
+    const double z = 0.006;
     for (int i = 0; i < n; i++) {
         int a = i > 0 ? i - 1 : 0, b = i < n - 1 ? i + 1 : n - 1;
         double dx = x[b] - x[a], dy = y[b] - y[a], len = sqrt(dx * dx + dy * dy);
@@ -311,12 +318,12 @@ static int make_path(rr_renderer *r, const rr_view *v) {
         for (int s = 0; s < 2; s++) {
             float *o = buf + ((size_t)i * 2 + (size_t)s) * 9;
             double sg = s ? -1.0 : 1.0;
-            o[0] = (float)(x[i] + sg * half * nx);
-            o[1] = (float)(y[i] + sg * half * ny);
+            o[0] = (float)x[i];
+            o[1] = (float)y[i];
             o[2] = (float)z;
-            o[3] = 0.0f;
-            o[4] = 0.0f;
-            o[5] = 1.0f;
+            o[3] = (float)nx;
+            o[4] = (float)ny;
+            o[5] = (float)sg;
             memcpy(o + 6, col, sizeof col);
         }
     }
@@ -346,7 +353,8 @@ static int make_targets(rr_renderer *r, rr_diag *d) {
     glBindRenderbuffer(GL_RENDERBUFFER, r->rb_color);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rb_color);
-    if (r->o.msaa == 0) {
+    {
+        /* depth here too with msaa: the frame outside the vehicle's rectangles is drawn here */
         glGenRenderbuffers(1, &r->rb_depth);
         glBindRenderbuffer(GL_RENDERBUFFER, r->rb_depth);
         glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
@@ -513,6 +521,8 @@ int rr_renderer_create(rr_renderer **out, const rr_render_opts *o, const rr_view
         r->mesh_radius = sqrt(ex * ex + ey * ey + ez * ez) + 0.25;
         memcpy(r->body_lo, body.lo, sizeof r->body_lo);
         memcpy(r->body_hi, body.hi, sizeof r->body_hi);
+        memcpy(r->wheel_lo, wheel.lo, sizeof r->wheel_lo);
+        memcpy(r->wheel_hi, wheel.hi, sizeof r->wheel_hi);
     }
 
     if ((st = rr_glctx_create(&r->ctx, r->o.backend, &r->info, d)))
@@ -782,9 +792,34 @@ static void draw_ghost(rr_renderer *r, const double vp[16], const double eye[3])
     glDepthFunc(GL_LESS);
 }
 
-/* one view (main or inset) into the bound framebuffer's current viewport */
+/* the path so far, after the road: blended by its coverage (the path shader), not written to
+ * depth. vh: the viewport's height in pixels; k: the clip-space scale of the view (frame_into) */
+static void draw_path(rr_renderer *r, const rr_frame *f, const rr_camera *cam, const double vp[16],
+                      int vh, double k) {
+    if (!(r->o.draw_path && r->path.vao && f->path_n >= 2))
+        return;
+    int n = f->path_n < r->path_cap ? f->path_n : r->path_cap;
+    const prog_loc *l = &r->loc[RR_PROG_PATH];
+    glUseProgram(r->prog[RR_PROG_PATH]);
+    common_uniforms(r, l, vp, cam->eye);
+    glUniform1f(l->tint_amount, 0.0f);
+    glUniform3f(l->emissive, 0.0f, 0.0f, 0.0f);
+    glUniform1f(l->gloss, 0.0f);
+    glUniform1f(l->half_width, (float)PATH_HALF_WIDTH);
+    glUniform1f(l->pix_world, (float)(2.0 * tan(0.5 * cam->fovy) / (vh * (k > 0.0 ? k : 1.0))));
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glBindVertexArray(r->path.vao);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 2 * n);
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+}
+
+/* one view (main or inset) into the bound framebuffer's current viewport (vh pixels high);
+ * vehicle = 0 leaves out the vehicle and the ghost (their rectangles are drawn multisampled) */
 static void draw_view(rr_renderer *r, const rr_frame *f, const rr_camera *cam, double aspect,
-                      const double adj[16], double vp_out[16]) {
+                      const double adj[16], double vp_out[16], int vh, int vehicle) {
     double v[16], p0[16], p[16], vp[16];
     rr_mat4_look_at(v, cam->eye, cam->target, cam->up);
     rr_mat4_perspective(p0, cam->fovy, aspect, 0.25, 800.0);
@@ -797,47 +832,38 @@ static void draw_view(rr_renderer *r, const rr_frame *f, const rr_camera *cam, d
         memcpy(vp_out, vp, sizeof vp);
 
     /* front to back, so that early depth tests skip hidden fragments (with MSAA every shaded
-     * fragment is costly on llvmpipe): vehicle, path, ground, then the sky behind everything */
-    /* lit geometry: body, wheels, path */
+     * fragment is costly on llvmpipe): vehicle, ground, the path blended onto it, then the sky
+     * behind everything */
+    /* lit geometry: body, wheels */
     const prog_loc *l = &r->loc[RR_PROG_LIT];
-    glUseProgram(r->prog[RR_PROG_LIT]);
-    common_uniforms(r, l, vp, cam->eye);
-    glUniform3f(l->tint, 1.0f, 0.42f, 0.02f);
-    double id[16];
-    rr_mat4_identity(id);
-    set_mat4(l->model, f->body);
-    set_normal_mat(l->normal_mat, f->body);
-    glUniform1f(l->tint_amount, 0.0f);
-    glUniform3f(l->emissive, 0.0f, 0.0f, 0.0f);
-    glUniform1f(l->gloss, 1.0f);
-    draw_mesh_culled(&r->body, f->body);
-    glUniform1f(l->gloss, 0.3f);
-    for (int i = 0; i < 4 * (r->o.wheels != 0); i++) {
-        double m[16];
-        wheel_model(f, i, m);
-        set_mat4(l->model, m);
-        set_normal_mat(l->normal_mat, m);
-        int lifted = f->wheel[i].lifted;
-        glUniform1f(l->tint_amount, lifted ? 0.6f : 0.0f);
-        if (lifted)
-            glUniform3f(l->emissive, 0.20f, 0.07f, 0.0f);
-        else
-            glUniform3f(l->emissive, 0.0f, 0.0f, 0.0f);
-        draw_mesh_culled(&r->wheel, m);
-    }
-    if (r->o.draw_path && r->path.vao && f->path_n >= 2) {
-        int n = f->path_n < r->path_cap ? f->path_n : r->path_cap;
-        set_mat4(l->model, id);
-        set_normal_mat(l->normal_mat, id);
+    if (vehicle) {
+        glUseProgram(r->prog[RR_PROG_LIT]);
+        common_uniforms(r, l, vp, cam->eye);
+        glUniform3f(l->tint, 1.0f, 0.42f, 0.02f);
+        set_mat4(l->model, f->body);
+        set_normal_mat(l->normal_mat, f->body);
         glUniform1f(l->tint_amount, 0.0f);
         glUniform3f(l->emissive, 0.0f, 0.0f, 0.0f);
-        glUniform1f(l->gloss, 0.0f);
-        glBindVertexArray(r->path.vao);
-        glDrawArrays(GL_TRIANGLE_STRIP, 0, 2 * n);
+        glUniform1f(l->gloss, 1.0f);
+        draw_mesh_culled(&r->body, f->body);
+        glUniform1f(l->gloss, 0.3f);
+        for (int i = 0; i < 4 * (r->o.wheels != 0); i++) {
+            double m[16];
+            wheel_model(f, i, m);
+            set_mat4(l->model, m);
+            set_normal_mat(l->normal_mat, m);
+            int lifted = f->wheel[i].lifted;
+            glUniform1f(l->tint_amount, lifted ? 0.6f : 0.0f);
+            if (lifted)
+                glUniform3f(l->emissive, 0.20f, 0.07f, 0.0f);
+            else
+                glUniform3f(l->emissive, 0.0f, 0.0f, 0.0f);
+            draw_mesh_culled(&r->wheel, m);
+        }
     }
-    /* the road, behind the path painted on it: first the patch the shadow map covers, then the
-     * grid centred under the camera's target, pushed a little further back so that early depth
-     * tests drop its fragments under the patch (the two shade alike where they meet) */
+    /* the road: first the patch the shadow map covers, then the grid centred under the camera's
+     * target, pushed a little further back so that early depth tests drop its fragments under
+     * the patch (the two shade alike where they meet) */
     {
         glEnable(GL_POLYGON_OFFSET_FILL);
         if (r->o.shadows) {
@@ -860,6 +886,7 @@ static void draw_view(rr_renderer *r, const rr_frame *f, const rr_camera *cam, d
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
         glDisable(GL_POLYGON_OFFSET_FILL);
     }
+    draw_path(r, f, cam, vp, vh, adj ? adj[0] : 1.0);
 
     /* sky: the view ray per pixel through the inverse of (projection * rotation) */
     {
@@ -903,7 +930,7 @@ static void draw_view(rr_renderer *r, const rr_frame *f, const rr_camera *cam, d
         glDepthMask(GL_TRUE);
         glDepthFunc(GL_LESS);
     }
-    if (r->has_ghost)
+    if (r->has_ghost && vehicle)
         draw_ghost(r, vp, cam->eye);
 }
 
@@ -995,6 +1022,230 @@ static double frame_into(const rr_renderer *r, const rr_frame *f, const rr_camer
     return k;
 }
 
+/* ---------------------------------------------------------------- multisampling by rectangle
+ * With msaa, only the vehicle's rectangles (main view, inset view: its projected boxes, and the
+ * ghost's, plus a margin) are drawn multisampled; the rest of the frame single-sampled. Outside
+ * them nothing has a geometric edge that multisampling would smooth: the road's lines and the
+ * path ribbon are antialiased by the shaders, the inset's frame is pixel-aligned, the horizon
+ * meets the sky in the fog colour. A pixel with one surface is the same either way (the shaders
+ * run once per pixel, at its centre, and the resolve averages equal samples), so the frame is
+ * that of full multisampling up to the path's edges. When the rectangles would cover most of
+ * the frame, or part of the vehicle is behind a camera, the whole frame is multisampled. */
+#define MS_MARGIN_PX 2
+
+typedef struct frame_views {
+    rr_camera cam, icam;
+    double adj[16], vp[16], ivp[16];
+    int inset;      /* an inset is drawn */
+    int ibox[4];    /* the inset's viewport, GL origin (x, y, w, h) */
+    int iborder[4]; /* the inset with its frame */
+    int full;       /* multisample the whole frame */
+    int rect[2][4]; /* the multisampled rectangles, GL origin */
+    int nrect;
+    int main_rect, inset_rect; /* the vehicle of that view lies in the rectangles */
+} frame_views;
+
+static void view_vp(const rr_camera *cam, double aspect, const double adj[16], double vp[16]) {
+    double v[16], p0[16], p[16];
+    rr_mat4_look_at(v, cam->eye, cam->target, cam->up);
+    rr_mat4_perspective(p0, cam->fovy, aspect, 0.25, 800.0);
+    if (adj)
+        rr_mat4_mul(p, adj, p0);
+    else
+        memcpy(p, p0, sizeof p);
+    rr_mat4_mul(vp, p, v);
+}
+
+static int rect_clip(const int a[4], const int b[4], int out[4]) {
+    int x0 = a[0] > b[0] ? a[0] : b[0], y0 = a[1] > b[1] ? a[1] : b[1];
+    int x1 = a[0] + a[2] < b[0] + b[2] ? a[0] + a[2] : b[0] + b[2];
+    int y1 = a[1] + a[3] < b[1] + b[3] ? a[1] + a[3] : b[1] + b[3];
+    out[0] = x0;
+    out[1] = y0;
+    out[2] = x1 > x0 ? x1 - x0 : 0;
+    out[3] = y1 > y0 ? y1 - y0 : 0;
+    return out[2] > 0 && out[3] > 0;
+}
+
+static int rect_inside(const int a[4], const int b[4]) {
+    return a[0] >= b[0] && a[1] >= b[1] && a[0] + a[2] <= b[0] + b[2] && a[1] + a[3] <= b[1] + b[3];
+}
+
+/* box lo..hi placed by m, projected by vp: grows the pixel bounds (x0, y0, x1, y1) in viewport
+ * vw[4]; 0 when a corner is not in front of the camera */
+static int grow_box(const double m[16], const double lo[3], const double hi[3], const double vp[16],
+                    const int vw[4], double bb[4]) {
+    for (int c = 0; c < 8; c++) {
+        double b[3] = {c & 1 ? hi[0] : lo[0], c & 2 ? hi[1] : lo[1], c & 4 ? hi[2] : lo[2]};
+        double w[3], ndc[3] = {0.0, 0.0, 0.0};
+        rr_mat4_apply(m, b, w);
+        if (!(rr_mat4_project(vp, w, ndc) > 1e-3) || !isfinite(ndc[0]) || !isfinite(ndc[1]))
+            return 0;
+        double px = vw[0] + (0.5 * ndc[0] + 0.5) * vw[2], py = vw[1] + (0.5 * ndc[1] + 0.5) * vw[3];
+        bb[0] = fmin(bb[0], px);
+        bb[1] = fmin(bb[1], py);
+        bb[2] = fmax(bb[2], px);
+        bb[3] = fmax(bb[3], py);
+    }
+    return 1;
+}
+
+/* the rectangle (GL origin) of the vehicle of f, and the ghost's, drawn with vp into viewport
+ * vw, with a margin, clipped to it: 1 with out set, 0 when off the view, -1 when a corner is
+ * behind the camera */
+static int vehicle_rect(const rr_renderer *r, const rr_frame *f, const double vp[16],
+                        const int vw[4], int out[4]) {
+    double bb[4] = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (int g = 0; g < 1 + r->has_ghost; g++) {
+        const rr_frame *v = g ? &r->ghost : f;
+        if (!grow_box(v->body, r->body_lo, r->body_hi, vp, vw, bb))
+            return -1;
+        for (int i = 0; i < 4 * (r->o.wheels != 0); i++) {
+            double m[16];
+            wheel_model(v, i, m);
+            if (!grow_box(m, r->wheel_lo, r->wheel_hi, vp, vw, bb))
+                return -1;
+        }
+    }
+    double x0 = floor(bb[0]) - MS_MARGIN_PX, y0 = floor(bb[1]) - MS_MARGIN_PX;
+    double x1 = ceil(bb[2]) + MS_MARGIN_PX, y1 = ceil(bb[3]) + MS_MARGIN_PX;
+    x0 = fmax(x0, vw[0]);
+    y0 = fmax(y0, vw[1]);
+    x1 = fmin(x1, vw[0] + vw[2]);
+    y1 = fmin(y1, vw[1] + vw[3]);
+    if (!(x1 > x0) || !(y1 > y0))
+        return 0;
+    out[0] = (int)x0;
+    out[1] = (int)y0;
+    out[2] = (int)(x1 - x0);
+    out[3] = (int)(y1 - y0);
+    return 1;
+}
+
+/* cameras, matrices and (with msaa) the multisampled rectangles of frame f */
+static void frame_setup(rr_renderer *r, const rr_frame *f, frame_views *fv) {
+    const int w = r->o.width, h = r->o.height;
+    memset(fv, 0, sizeof *fv);
+    main_camera(r, f, &fv->cam, fv->adj);
+    view_vp(&fv->cam, (double)w / (double)h, fv->adj, fv->vp);
+    memcpy(r->main_vp, fv->vp, sizeof fv->vp);
+    fv->inset = r->o.inset && r->inset_w > 16;
+    if (fv->inset) {
+        const int b = 2;
+        fv->ibox[0] = r->inset_x;
+        fv->ibox[1] = h - r->inset_y - r->inset_h;
+        fv->ibox[2] = r->inset_w;
+        fv->ibox[3] = r->inset_h;
+        fv->iborder[0] = fv->ibox[0] - b;
+        fv->iborder[1] = fv->ibox[1] - b;
+        fv->iborder[2] = fv->ibox[2] + 2 * b;
+        fv->iborder[3] = fv->ibox[3] + 2 * b;
+        rr_view_camera(r->view, f, r->o.inset_camera, &fv->icam);
+        view_vp(&fv->icam, (double)r->inset_w / (double)r->inset_h, NULL, fv->ivp);
+    }
+    if (!r->o.msaa)
+        return;
+    const int frame[4] = {0, 0, w, h};
+    int q[4], k = vehicle_rect(r, f, fv->vp, frame, q);
+    if (k < 0) {
+        fv->full = 1;
+        return;
+    }
+    fv->main_rect = 1;
+    if (k > 0)
+        memcpy(fv->rect[fv->nrect++], q, sizeof q);
+    if (fv->inset) {
+        k = vehicle_rect(r, f, fv->ivp, fv->ibox, q);
+        if (k < 0)
+            memcpy(q, fv->ibox, sizeof q);
+        fv->inset_rect = 1;
+        if (k != 0)
+            memcpy(fv->rect[fv->nrect++], q, sizeof q);
+    }
+    if (fv->nrect == 2) {
+        int c[4];
+        if (rect_clip(fv->rect[0], fv->rect[1], c)) { /* overlapping: their bounding box */
+            int x0 = fv->rect[0][0] < q[0] ? fv->rect[0][0] : q[0];
+            int y0 = fv->rect[0][1] < q[1] ? fv->rect[0][1] : q[1];
+            int x1 = fv->rect[0][0] + fv->rect[0][2] > q[0] + q[2] ? fv->rect[0][0] + fv->rect[0][2]
+                                                                   : q[0] + q[2];
+            int y1 = fv->rect[0][1] + fv->rect[0][3] > q[1] + q[3] ? fv->rect[0][1] + fv->rect[0][3]
+                                                                   : q[1] + q[3];
+            const int u[4] = {x0, y0, x1 - x0, y1 - y0};
+            memcpy(fv->rect[0], u, sizeof u);
+            fv->nrect = 1;
+        }
+    }
+    long area = 0;
+    for (int i = 0; i < fv->nrect; i++)
+        area += (long)fv->rect[i][2] * fv->rect[i][3];
+    if (2 * area > (long)w * h)
+        fv->full = 1;
+}
+
+/* depth 0 in each hole (within `within`, if given): nothing is drawn there afterwards; the
+ * scissor is left as `restore` says (NULL: disabled) */
+static void punch_holes(int (*holes)[4], int nholes, const int *within, const int *restore) {
+    if (!nholes)
+        return;
+    glEnable(GL_SCISSOR_TEST);
+    glClearDepth(0.0);
+    for (int k = 0; k < nholes; k++) {
+        int c[4];
+        if (within ? rect_clip(holes[k], within, c) : (memcpy(c, holes[k], sizeof c), 1)) {
+            glScissor(c[0], c[1], c[2], c[3]);
+            glClear(GL_DEPTH_BUFFER_BIT);
+        }
+    }
+    glClearDepth(1.0);
+    if (restore)
+        glScissor(restore[0], restore[1], restore[2], restore[3]);
+    else
+        glDisable(GL_SCISSOR_TEST);
+}
+
+/* the main view and the inset into the bound framebuffer, all of it or only within clip (GL
+ * origin), less the holes; vmain, vinset: draw the vehicle in that view */
+static void draw_frame(rr_renderer *r, const rr_frame *f, const frame_views *fv, const int *clip,
+                       int (*holes)[4], int nholes, int vmain, int vinset) {
+    const int w = r->o.width, h = r->o.height;
+    glViewport(0, 0, w, h);
+    if (clip) {
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(clip[0], clip[1], clip[2], clip[3]);
+    } else {
+        glDisable(GL_SCISSOR_TEST);
+    }
+    glClearColor(srgb_encode(fog_color[0]), srgb_encode(fog_color[1]), srgb_encode(fog_color[2]),
+                 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    punch_holes(holes, nholes, clip, clip);
+    /* a rectangle inside the inset is all inset */
+    if (!(clip && fv->inset && rect_inside(clip, fv->iborder)))
+        draw_view(r, f, &fv->cam, (double)w / (double)h, fv->adj, NULL, h, vmain);
+    if (fv->inset) {
+        int c[4], ib[4];
+        memcpy(c, fv->iborder, sizeof c);
+        if (!clip || rect_clip(fv->iborder, clip, c)) {
+            glEnable(GL_SCISSOR_TEST);
+            glScissor(c[0], c[1], c[2], c[3]);
+            float grey = srgb_encode(0.92f);
+            glClearColor(grey, grey, grey, 1.0f);
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            memcpy(ib, fv->ibox, sizeof ib);
+            if (!clip || rect_clip(fv->ibox, clip, ib)) {
+                glScissor(ib[0], ib[1], ib[2], ib[3]);
+                glViewport(fv->ibox[0], fv->ibox[1], fv->ibox[2], fv->ibox[3]);
+                punch_holes(holes, nholes, ib, ib);
+                draw_view(r, f, &fv->icam, (double)r->inset_w / (double)r->inset_h, NULL, NULL,
+                          r->inset_h, vinset);
+            }
+        }
+    }
+    glDisable(GL_SCISSOR_TEST);
+    glViewport(0, 0, w, h);
+}
+
 int rr_render_frame(rr_renderer *r, const rr_frame *f, rr_image *img, rr_render_timing *tm) {
     int w = r->o.width, h = r->o.height;
     if (!img || img->w != w || img->h != h || !img->rgba)
@@ -1013,43 +1264,39 @@ int rr_render_frame(rr_renderer *r, const rr_frame *f, rr_image *img, rr_render_
     } else {
         t1 = t0;
     }
-    glBindFramebuffer(GL_FRAMEBUFFER, r->o.msaa ? r->fbo_ms : r->fbo);
     glDisable(GL_FRAMEBUFFER_SRGB);
-    glViewport(0, 0, w, h);
-    glDisable(GL_SCISSOR_TEST);
-    glClearColor(srgb_encode(fog_color[0]), srgb_encode(fog_color[1]), srgb_encode(fog_color[2]),
-                 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, r->tex_shadow);
 
-    rr_camera cam;
-    double adj[16];
-    main_camera(r, f, &cam, adj);
-    draw_view(r, f, &cam, (double)w / (double)h, adj, r->main_vp);
-    if (r->o.inset && r->inset_w > 16) {
-        int bx = r->inset_x, by = h - r->inset_y - r->inset_h, b = 2;
-        glEnable(GL_SCISSOR_TEST);
-        glScissor(bx - b, by - b, r->inset_w + 2 * b, r->inset_h + 2 * b);
-        float grey = srgb_encode(0.92f);
-        glClearColor(grey, grey, grey, 1.0f);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        glScissor(bx, by, r->inset_w, r->inset_h);
-        glViewport(bx, by, r->inset_w, r->inset_h);
-        glClear(GL_DEPTH_BUFFER_BIT);
-        rr_camera icam;
-        rr_view_camera(r->view, f, r->o.inset_camera, &icam);
-        draw_view(r, f, &icam, (double)r->inset_w / (double)r->inset_h, NULL, NULL);
-        glDisable(GL_SCISSOR_TEST);
-        glViewport(0, 0, w, h);
-    }
-    if (r->o.msaa) {
+    frame_views fv;
+    frame_setup(r, f, &fv);
+    if (!r->o.msaa) {
+        glBindFramebuffer(GL_FRAMEBUFFER, r->fbo);
+        draw_frame(r, f, &fv, NULL, NULL, 0, 1, 1);
+    } else if (fv.full) {
+        glBindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
+        draw_frame(r, f, &fv, NULL, NULL, 0, 1, 1);
         glBindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo_ms);
         glBindFramebuffer(GL_DRAW_FRAMEBUFFER, r->fbo);
         glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    } else {
+        /* single-sampled, less the vehicle's rectangles (depth 0 there, so that early depth
+         * tests drop their fragments), then those rectangles multisampled and resolved in */
+        glBindFramebuffer(GL_FRAMEBUFFER, r->fbo);
+        draw_frame(r, f, &fv, NULL, fv.rect, fv.nrect, !fv.main_rect, !fv.inset_rect);
+        glBindFramebuffer(GL_FRAMEBUFFER, r->fbo_ms);
+        for (int k = 0; k < fv.nrect; k++)
+            draw_frame(r, f, &fv, fv.rect[k], NULL, 0, 1, 1);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo_ms);
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, r->fbo);
+        for (int k = 0; k < fv.nrect; k++) {
+            const int *q = fv.rect[k];
+            glBlitFramebuffer(q[0], q[1], q[0] + q[2], q[1] + q[3], q[0], q[1], q[0] + q[2],
+                              q[1] + q[3], GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        }
     }
     if (tm) {
         glFinish();

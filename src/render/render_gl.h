@@ -27,6 +27,7 @@
     X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus)                                     \
     X(PFNGLCLEARPROC, Clear)                                                                       \
     X(PFNGLCLEARCOLORPROC, ClearColor)                                                             \
+    X(PFNGLCLEARDEPTHPROC, ClearDepth)                                                             \
     X(PFNGLCOLORMASKPROC, ColorMask)                                                               \
     X(PFNGLCOMPILESHADERPROC, CompileShader)                                                       \
     X(PFNGLCREATEPROGRAMPROC, CreateProgram)                                                       \
@@ -107,6 +108,7 @@ extern _Thread_local const rr_gl_api *rr_gl_cur;
 #define glBufferSubData (rr_gl_cur->BufferSubData)
 #define glCheckFramebufferStatus (rr_gl_cur->CheckFramebufferStatus)
 #define glClear (rr_gl_cur->Clear)
+#define glClearDepth (rr_gl_cur->ClearDepth)
 #define glClearColor (rr_gl_cur->ClearColor)
 #define glColorMask (rr_gl_cur->ColorMask)
 #define glCompileShader (rr_gl_cur->CompileShader)

@@ -75,38 +75,85 @@ static const char *const lit_vs = GLSL_HEADER FOG_VS "layout(location = 0) in ve
                                                      "  gl_Position = uVP * w;\n"
                                                      "}\n";
 
-/* powers by multiplication: x^5 (Schlick) and x^80 (the highlight) */
-static const char *const lit_fs = GLSL_HEADER LIGHTING
-    "in vec3 vWorld;\n"
-    "in vec3 vNormal;\n"
-    "in vec3 vColor;\n"
-    "in vec4 vLight;\n"
-    "in float vFog;\n"
-    "uniform vec3 uTint;\n"
-    "uniform float uTintAmount;\n"
-    "uniform vec3 uEmissive;\n"
-    "uniform float uGloss;\n"
-    "out vec4 oColor;\n"
+/* the path ribbon: each vertex is a centreline point (aPos) with the path's unit normal in the
+ * road plane and the side, +1 or -1 (aNormal = nx, ny, side). The strip is widened by three
+ * pixels' worth at each vertex (uPixWorld: a pixel's world size per metre of distance) so that
+ * the fragment shader can antialias the ribbon's edges analytically, like the ground's lines
+ * (vS: the signed distance across the ribbon): the renderer multisamples only the vehicle's
+ * rectangles (render_draw.c) */
+static const char *const path_vs = GLSL_HEADER FOG_VS
+    "layout(location = 0) in vec3 aPos;\n"
+    "layout(location = 1) in vec3 aNormal;\n"
+    "layout(location = 2) in vec3 aColor;\n"
+    "uniform mat4 uVP;\n"
+    "uniform mat4 uLightVP;\n"
+    "uniform float uHalfWidth;\n"
+    "uniform float uPixWorld;\n"
+    "out vec3 vWorld;\n"
+    "out vec3 vNormal;\n"
+    "out vec3 vColor;\n"
+    "out vec4 vLight;\n"
+    "out float vFog;\n"
+    "out float vS;\n"
     "void main() {\n"
-    "  vec3 n = normalize(vNormal);\n"
-    "  vec3 v = normalize(uEye - vWorld);\n"
-    "  if (dot(n, v) < 0.0) n = -n;\n" /* two-sided: meshes that cannot be culled, mirrored wheels
-                                        */
-    "  vec3 albedo = mix(vColor, uTint, uTintAmount);\n"
-    "  float ndl = max(dot(n, uSunDir), 0.0);\n"
-    "  float vis = ndl > 0.0 ? sunVisible(vLight) : 0.0;\n"
-    "  vec3 amb = mix(uGroundAmb, uSkyAmb, 0.5 + 0.5 * n.z);\n"
-    "  vec3 h = normalize(uSunDir + v);\n"
-    "  float k = 1.0 - max(dot(h, v), 0.0), k2 = k * k;\n"
-    "  float fres = 0.04 + 0.96 * (k2 * k2 * k);\n"
-    "  float x = max(dot(n, h), 0.0), x2 = x * x, x4 = x2 * x2, x8 = x4 * x4, x16 = x8 * x8;\n"
-    "  float x64 = x16 * x16;\n"
-    "  x64 *= x64;\n"
-    "  float spec = uGloss * fres * (x64 * x16) * 8.0;\n"
-    "  vec3 c = albedo * (uSunColor * ndl * vis + amb) + uSunColor * spec * ndl * vis;\n"
-    "  c += uEmissive;\n"
-    "  oColor = encode(mix(uFogColor, c, vFog));\n"
+    "  float s = aNormal.z * (uHalfWidth + 3.0 * uPixWorld * length(aPos - uEye));\n"
+    "  vec3 w = aPos + vec3(aNormal.xy * s, 0.0);\n"
+    "  vWorld = w;\n"
+    "  vNormal = vec3(0.0, 0.0, 1.0);\n"
+    "  vColor = aColor;\n"
+    "  vLight = uLightVP * vec4(w, 1.0);\n"
+    "  vFog = fogFactor(w);\n"
+    "  vS = s;\n"
+    "  gl_Position = uVP * vec4(w, 1.0);\n"
     "}\n";
+
+/* powers by multiplication: x^5 (Schlick) and x^80 (the highlight). With RR_PATH (the path
+ * ribbon, blended) the alpha is the pixel's coverage of the ribbon: a box filter one pixel wide
+ * across it (fwidth of vS), exactly 1.0 inside */
+#define LIT_FS                                                                                     \
+    LIGHTING                                                                                       \
+    "in vec3 vWorld;\n"                                                                            \
+    "in vec3 vNormal;\n"                                                                           \
+    "in vec3 vColor;\n"                                                                            \
+    "in vec4 vLight;\n"                                                                            \
+    "in float vFog;\n"                                                                             \
+    "#ifdef RR_PATH\n"                                                                             \
+    "in float vS;\n"                                                                               \
+    "uniform float uHalfWidth;\n"                                                                  \
+    "#endif\n"                                                                                     \
+    "uniform vec3 uTint;\n"                                                                        \
+    "uniform float uTintAmount;\n"                                                                 \
+    "uniform vec3 uEmissive;\n"                                                                    \
+    "uniform float uGloss;\n"                                                                      \
+    "out vec4 oColor;\n"                                                                           \
+    "void main() {\n"                                                                              \
+    "  vec3 n = normalize(vNormal);\n"                                                             \
+    "  vec3 v = normalize(uEye - vWorld);\n"                                                       \
+    "  if (dot(n, v) < 0.0) n = -n;\n" /* two-sided: meshes that cannot be culled, mirrored        \
+                                          wheels */                                                \
+    "  vec3 albedo = mix(vColor, uTint, uTintAmount);\n"                                           \
+    "  float ndl = max(dot(n, uSunDir), 0.0);\n"                                                   \
+    "  float vis = ndl > 0.0 ? sunVisible(vLight) : 0.0;\n"                                        \
+    "  vec3 amb = mix(uGroundAmb, uSkyAmb, 0.5 + 0.5 * n.z);\n"                                    \
+    "  vec3 h = normalize(uSunDir + v);\n"                                                         \
+    "  float k = 1.0 - max(dot(h, v), 0.0), k2 = k * k;\n"                                         \
+    "  float fres = 0.04 + 0.96 * (k2 * k2 * k);\n"                                                \
+    "  float x = max(dot(n, h), 0.0), x2 = x * x, x4 = x2 * x2, x8 = x4 * x4, x16 = x8 * x8;\n"    \
+    "  float x64 = x16 * x16;\n"                                                                   \
+    "  x64 *= x64;\n"                                                                              \
+    "  float spec = uGloss * fres * (x64 * x16) * 8.0;\n"                                          \
+    "  vec3 c = albedo * (uSunColor * ndl * vis + amb) + uSunColor * spec * ndl * vis;\n"          \
+    "  c += uEmissive;\n"                                                                          \
+    "  oColor = encode(mix(uFogColor, c, vFog));\n"                                                \
+    "#ifdef RR_PATH\n"                                                                             \
+    "  float fw = max(fwidth(vS), 1e-6), d = abs(vS);\n"                                           \
+    "  oColor.a = clamp((min(d + 0.5 * fw, uHalfWidth) - max(d - 0.5 * fw, -uHalfWidth)) / fw,\n"  \
+    "                   0.0, 1.0);\n"                                                              \
+    "#endif\n"                                                                                     \
+    "}\n"
+
+static const char *const lit_fs = GLSL_HEADER LIT_FS;
+static const char *const path_fs = GLSL_HEADER "#define RR_PATH 1\n" LIT_FS;
 
 /* the ground: a quad in the xy plane about uOrigin. Its fog is per fragment (groundFog): over
  * hundreds of metres, interpolating it between vertices would be a few bytes off */
@@ -229,11 +276,9 @@ static GLuint compile(GLenum type, const char *src, char *log, size_t n) {
 }
 
 GLuint rr_shader_program(int k, char *log, size_t n) {
-    static const char *const src[RR_PROG_COUNT][2] = {{lit_vs, lit_fs},
-                                                      {ground_vs, ground_fs},
-                                                      {ground_vs, ground_shadow_fs},
-                                                      {sky_vs, sky_fs},
-                                                      {shadow_vs, shadow_fs}};
+    static const char *const src[RR_PROG_COUNT][2] = {
+        {lit_vs, lit_fs}, {ground_vs, ground_fs}, {ground_vs, ground_shadow_fs},
+        {sky_vs, sky_fs}, {shadow_vs, shadow_fs}, {path_vs, path_fs}};
     if (n)
         log[0] = '\0';
     GLuint vs = compile(GL_VERTEX_SHADER, src[k][0], log, n);

@@ -12,6 +12,7 @@ enum {
     RR_PROG_GROUND_SHADOW, /* the patch under the vehicle that the shadow map covers */
     RR_PROG_SKY,
     RR_PROG_SHADOW,
+    RR_PROG_PATH, /* the path ribbon, edges antialiased by coverage (blended) */
     RR_PROG_COUNT
 };
 
