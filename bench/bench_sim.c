@@ -6,8 +6,8 @@
  * output comes from it; the hand-wheel sine is rr_fast_sin, libm-independent).
  * usage: bench_sim [runs] [tyre.tir] [free|frozen|3dof]   (run from the source root or set
  * RR_SOURCE_DIR). The model variant (default free: the 9-DOF with moving unsprung masses) is the
- * one the speed is measured on; frozen and 3dof solve their loads by a fixed point and print the
- * same lines, to compare the cost per step. */
+ * one the speed is measured on; frozen and 3dof solve their tyre loads by Newton's method
+ * (rr_solve_loads) and print the same lines, to compare the cost per step. */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>

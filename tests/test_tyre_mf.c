@@ -596,6 +596,68 @@ static void test_axles(void) {
     RR_CHECK(lean == 4 && n > 1000 && same == n);
 }
 
+/* rr_tyre_eval_axles_dfz: the forces are rr_tyre_eval_axles_prep's bits, and the chain-rule
+ * derivatives dFy/dFz, dMz/dFz agree with central differences of the forces (step 0.05 N,
+ * whose truncation and rounding errors are far below the tolerance). Lean sets (the two used by
+ * test_axles, including the dr_mode = 1 one) over slips, cambers and loads. */
+static void test_axles_dfz(void) {
+    rr_tyre_params var[2];
+    var[0] = tyres[0];
+    var[1] = tyres[0];
+    rr_tyre_param_set(&var[1], "PKY7", 0.4);
+    rr_tyre_param_set(&var[1], "QDZ6", 0.002);
+    rr_tyre_param_set(&var[1], "QDZ10", 0.3);
+    rr_tyre_param_set(&var[1], "LMUY", 0.9);
+    var[1].side = -1;
+    const double slips[] = {0.0, 0.013, -0.07, 0.21, -0.5};
+    const double loads[] = {600.0, 2500.0, 4000.0, 7000.0};
+    long n = 0, same = 0;
+    double worst = 0.0;
+    for (int a = 0; a < 2; a++)
+        for (int b = 0; b < 2; b++) {
+            rr_tyre_prep cf, cr;
+            rr_tyre_prepare(&var[a], &cf);
+            rr_tyre_prepare(&var[b], &cr);
+            rr_tyre_axles_prep ap;
+            rr_tyre_prepare_axles(&cf, &cr, &ap);
+            for (int i = 0; i < 5; i++)
+                for (int j = 0; j < 5; j++)
+                    for (int l = 0; l < 4; l++) {
+                        const double al[2] = {slips[i], -0.6 * slips[j]};
+                        const double ga[2] = {0.1 * slips[j], -0.2 * slips[i]};
+                        const double fz[4] = {loads[l], loads[(l + 1) % 4], loads[(l + 2) % 4],
+                                              loads[(l + 3) % 4]};
+                        rr_tyre_force f[4], g[4], fp[4], fm[4];
+                        double dfy[4], dmz[4];
+                        if (!rr_tyre_eval_axles_dfz(&ap, al, ga, fz, VX, f, dfy, dmz))
+                            continue;
+                        rr_tyre_eval_axles_prep(&ap, al, ga, fz, VX, g);
+                        same += memcmp(f, g, sizeof f) == 0;
+                        const double h = 0.05;
+                        double zp[4], zm[4];
+                        for (int k = 0; k < 4; k++) {
+                            zp[k] = fz[k] + h;
+                            zm[k] = fz[k] - h;
+                        }
+                        rr_tyre_eval_axles_prep(&ap, al, ga, zp, VX, fp);
+                        rr_tyre_eval_axles_prep(&ap, al, ga, zm, VX, fm);
+                        for (int k = 0; k < 4; k++) {
+                            double ny = (fp[k].fy - fm[k].fy) / (2 * h);
+                            double nm = (fp[k].mz - fm[k].mz) / (2 * h);
+                            worst = fmax(worst, fabs(dfy[k] - ny) / (fabs(ny) + 1e-3));
+                            worst = fmax(worst, fabs(dmz[k] - nm) / (fabs(nm) + 1e-5));
+                        }
+                        n++;
+                    }
+        }
+    fprintf(stderr,
+            "  dF/dFz: %ld cases, forces bit-identical in %ld, largest relative gap to central "
+            "differences %.2e\n",
+            n, same, worst);
+    RR_CHECK(n > 300 && same == n);
+    RR_CHECK(worst < 1e-6);
+}
+
 int main(void) {
     RR_RUN(load_all);
     RR_RUN(test_reference_csv);
@@ -611,5 +673,6 @@ int main(void) {
     RR_RUN(test_fast_vs_reference);
     RR_RUN(test_lean_axle);
     RR_RUN(test_axles);
+    RR_RUN(test_axles_dfz);
     return RR_TEST_RESULT();
 }

@@ -17,6 +17,7 @@
 #include "rollreplay/rr_scene.h"
 #include "rollreplay/rr_sim.h"
 #include "rr_test.h"
+#include "sim/sim_internal.h"
 
 static rr_tyre_params g_tyre;
 
@@ -615,6 +616,91 @@ static void test_meta_defaults_are_the_default_vehicle(void) {
     rr_traj_free(&tr);
 }
 
+/* ------------------------------------------------------------- the wheel-load solve */
+/* rr_solve_loads (frozen 9-DOF and 3-DOF tyre loads, derivation in sim_internal.h) against its
+ * own equations, re-evaluated here: Fz_i = max(0, f0_i - J_i) and J = G(S(Fz)) with the tyre
+ * forces taken afresh at the returned loads. The residual must be at rounding level (1e-12 of the
+ * axle load); the four fixed-point iterations the models used before miss it by far. Cases: the
+ * paper's slip formula (the chain-rule Jacobian) and per-wheel atan2 slip (forward differences),
+ * loads up to wheel lift, both signs of the lateral forces. */
+static double loads_residual(const rr_model *m, const rr_model_cache *c, double h,
+                             const double f0[4], const double al[4], const double ga[4],
+                             const double cd[4], const double sd[4], const double fz[4],
+                             const double J[4]) {
+    (void)sd;
+    double fy[4], mz[4], fy_sv[4], Jr[4], worst = 0.0;
+    rr_tyre_forces4(m, c, al, ga, fz, fy, mz);
+    for (int i = 0; i < 4; i++)
+        fy_sv[i] = fy[i] * cd[i];
+    rr_link_couple(m, c, h, fy_sv, Jr);
+    for (int i = 0; i < 4; i++) {
+        const double scale = fabs(f0[i & ~1]) + fabs(f0[i | 1]); /* the axle's load */
+        const double want = f0[i] - Jr[i] > 0 ? f0[i] - Jr[i] : 0.0;
+        worst = fmax(worst, fabs(fz[i] - want) / scale);
+        worst = fmax(worst, fabs(J[i] - Jr[i]) / scale);
+    }
+    return worst;
+}
+
+static void test_load_solve_residual(void) {
+    double worst_new = 0.0, best_old = INFINITY, worst_old = 0.0;
+    int n = 0, n_lift = 0, max_iters = 0;
+    for (int slip = 0; slip < 2; slip++) {
+        rr_model m;
+        make_model(&m, RR_MODEL_9DOF, 1, RR_LOAD_ROLL_AXIS);
+        m.opts.slip = slip ? RR_SLIP_ATAN2 : RR_SLIP_PAPER;
+        rr_model_cache c;
+        rr_model_cache_init(&m, &c);
+        for (int k = 0; k < 60; k++) {
+            /* a spread of operating points: lateral speed, yaw rate, steer, roll (camber) and a
+             * load transfer from the springs of up to 1.1 x the static load (wheel lift) */
+            const double v = 1.5 * sin(0.7 * k), r = 0.6 * cos(0.37 * k + 0.4);
+            const double dsteer = 0.08 * sin(1.3 * k + 0.2), phi = 0.09 * sin(0.23 * k);
+            const double tr = 1.1 * sin(0.41 * k + 1.0);
+            double delta[4] = {dsteer, dsteer, m.veh.c_delta_phi * phi, m.veh.c_delta_phi * phi};
+            double al[4], ga[4], cd[4], sd[4], f0[4];
+            for (int i = 0; i < 4; i++) {
+                al[i] = rr_slip_angle(&m, v, r, c.xi[i], c.yi[i], delta[i]);
+                ga[i] = m.veh.c_gamma * phi;
+                cd[i] = cos(delta[i]);
+                sd[i] = sin(delta[i]);
+                f0[i] = c.fz0[i] * (1.0 + ((i & 1) ? tr : -tr) * (i < 2 ? 0.8 : 1.0));
+            }
+            const double h = m.veh.hra + 0.01 * sin(0.9 * k);
+            rr_wheel_loads w;
+            RR_CHECK(rr_solve_loads(&m, &c, h, f0, al, ga, cd, sd, &w) == 1);
+            const double e = loads_residual(&m, &c, h, f0, al, ga, cd, sd, w.fz, w.J);
+            worst_new = fmax(worst_new, e);
+            max_iters = w.iters > max_iters ? w.iters : max_iters;
+            for (int i = 0; i < 4; i++)
+                n_lift += w.fz[i] == 0.0;
+            /* the former scheme: J = 0, then four times Fz <- max(0, f0 - J), J <- G(S(Fz)) */
+            double J[4] = {0, 0, 0, 0}, fz[4], fy[4], mz[4], fy_sv[4];
+            for (int it = 0; it < 4; it++) {
+                for (int i = 0; i < 4; i++)
+                    fz[i] = f0[i] - J[i] > 0 ? f0[i] - J[i] : 0.0;
+                rr_tyre_forces4(&m, &c, al, ga, fz, fy, mz);
+                for (int i = 0; i < 4; i++)
+                    fy_sv[i] = fy[i] * cd[i];
+                rr_link_couple(&m, &c, h, fy_sv, J);
+            }
+            const double eo = loads_residual(&m, &c, h, f0, al, ga, cd, sd, fz, J);
+            if (fabs(tr) > 0.3) { /* a real load transfer */
+                best_old = fmin(best_old, eo);
+                worst_old = fmax(worst_old, eo);
+            }
+            n++;
+        }
+    }
+    fprintf(stderr,
+            "  %d load solves (%d lifted wheels): residual <= %.2e of the axle load, at most %d "
+            "tyre evaluations; the 4-iteration fixed point: %.2e to %.2e\n",
+            n, n_lift, worst_new, max_iters, best_old, worst_old);
+    RR_CHECK(worst_new < 1e-12);
+    RR_CHECK(n_lift > 0);
+    RR_CHECK(worst_old > 1e-6); /* what the solve replaced did not satisfy the equations */
+}
+
 int main(void) {
     rr_diag d;
     if (rr_tir_load(rr_test_src("assets/tyres/PacejkaBook_Defaults.tir"), &g_tyre, &d) != RR_OK) {
@@ -631,6 +717,7 @@ int main(void) {
     RR_RUN(test_rk4_convergence);
     RR_RUN(test_roll_gradient);
     RR_RUN(test_yaw_gain_bicycle);
+    RR_RUN(test_load_solve_residual);
     RR_RUN(test_frozen_vs_segel);
     RR_RUN(test_paper_roll_gap);
     RR_RUN(test_paper_softer_vehicle_lower_rcf);

@@ -185,6 +185,14 @@ void rr_tyre_prepare_axles(const rr_tyre_prep *front, const rr_tyre_prep *rear,
 void rr_tyre_eval_axles_prep(const rr_tyre_axles_prep *a, const double alpha[2],
                              const double gamma[2], const double fz[4], double vx,
                              rr_tyre_force f[4]);
+/* rr_tyre_eval_axles_prep (the same bits in f) and the derivatives of each wheel's Fy and Mz with
+ * respect to its own load, dfy[k] = dFy_k/dFz_k (N/N) and dmz[k] = dMz_k/dFz_k (Nm/N), by the
+ * chain rule (0 for an unloaded wheel). Returns 1, or 0 with nothing written where the four-lane
+ * path does not apply (sets that are not both lean, or an input outside its fast range): the
+ * caller then differentiates otherwise. */
+int rr_tyre_eval_axles_dfz(const rr_tyre_axles_prep *a, const double alpha[2],
+                           const double gamma[2], const double fz[4], double vx, rr_tyre_force f[4],
+                           double dfy[4], double dmz[4]);
 
 #ifdef __cplusplus
 }

@@ -38,6 +38,44 @@ void rr_tyre_forces4(const rr_model *m, const rr_model_cache *c, const double al
  * paper load path. */
 void rr_link_couple(const rr_model *m, const rr_model_cache *c, double h_rc, const double fy_sv[4],
                     double J[4]);
+/* Tyre loads of the models without wheel dynamics: the 9-DOF model with frozen unsprung masses
+ * and the 3-DOF model.
+ *
+ * What is solved. Wheel i has a load f0_i that does not depend on the tyre forces (frozen 9-DOF:
+ * spring force on the body + unsprung weight, eq. 20 with zu'' = 0; 3-DOF: static load +
+ * elastic roll moment split by the axles' roll stiffness) and, with the roll-axis load path, the
+ * link couple J_i of its axle on top:
+ *     Fz_i = max(0, f0_i - J_i),  J_1 = -J_2 = G_f,  J_3 = -J_4 = G_r,
+ *     G_a = (h S_a - (h - R0)(mu_a,l + mu_a,r) a_y) / (2 t_a),  a_y = (S_f + S_r) / mtot,
+ *     S_a = cos(delta_a) (Fy_a,l(Fz_a,l) + Fy_a,r(Fz_a,r))       (rr_link_couple).
+ * G is linear in the lateral forces, but the forces are not linear in the loads: the Magic
+ * Formula's load sensitivity (Dy = mu_y(dfz) Fz, Kya's sin(2 atan(Fz / ...)), By, SHy) makes
+ * Fy(Fz) concave, which is the mechanism by which load transfer costs an axle grip. So the
+ * unknowns (the two axle couples x = (J_1, J_3)) enter nonlinearly and there is no closed form:
+ *     R(x) = x - G(S(x)) = 0,   dR/dx = I - dG/dS dS/dx,
+ *     dS_a/dx_a = cos(delta_a) (dFy_a,r/dFz [Fz_a,r > 0] - dFy_a,l/dFz [Fz_a,l > 0]),
+ *     dG_a/dx_b = (h [a = b] - (h - R0) mu_a / mtot) dS_b/dx_b / (2 t_a).
+ * Newton's method from x = 0 on this 2x2 system, with dFy/dFz by the chain rule through the
+ * Magic Formula (rr_tyre_eval_axles_dfz; a forward difference where it does not apply),
+ * until both residuals are below RR_LOADS_RTOL of their axle's load (about 3 steps). The old
+ * four fixed-point iterations x <- G(S(x)) were not converged: their contraction factor
+ * |dG/dS dS/dx| reaches 0.2-0.6 at large load transfer, and at the 4th iteration J still
+ * changed by up to 1.1 %. The returned loads, forces and couples are those of the last
+ * evaluation (J = G(S) there; Fz from the x it was evaluated at, |x - J| <= the tolerance). */
+#define RR_LOADS_RTOL 1e-12
+#define RR_LOADS_MAXIT 20
+typedef struct rr_wheel_loads {
+    double fz[4], fy[4], mz[4]; /* loads, lateral forces, aligning moments */
+    double fy_sv[4], fx_sv[4];  /* the forces in the vehicle axes */
+    double J[4];                /* link couples, upward on unsprung mass i */
+    double res[2];              /* the last residuals x - G (front, rear), N */
+    int iters;                  /* tyre evaluations used */
+    int converged;              /* 1 if the residuals met the tolerance */
+} rr_wheel_loads;
+int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, const double f0[4],
+                   const double alpha[4], const double gamma[4], const double cd[4],
+                   const double sd[4], rr_wheel_loads *w);
+
 /* Copies the per-wheel steer, loads, forces, slip and camber into out and computes the LTR per
  * axle and whole from the loads (gap and lift flags are the model's to set). */
 void rr_wheel_outputs(rr_outputs *out, const double delta[4], const double fz[4],

@@ -9,8 +9,8 @@
  * (sim_vehicle9.c), nonlinear in phi (the rolled body's Iyy enters at second order).
  * Tyre loads: the static loads plus the elastic roll moment K_R phi + C_R p split by the axles'
  * roll-stiffness shares, plus the same link couple as the 9-DOF model's roll-axis load path
- * (a fixed point on Fy(Fz), four iterations). Slip, camber, roll steer and the Magic Formula are
- * the 9-DOF model's (helpers in sim_wheel.c).
+ * (it depends on Fy(Fz): rr_solve_loads, Newton to convergence, derivation in sim_internal.h).
+ * Slip, camber, roll steer and the Magic Formula are the 9-DOF model's (helpers in sim_wheel.c).
  * Left out: heave, pitch, unsprung vertical motion (the 3-DOF model has none), u0 variation.
  * Validated by tests/test_vehicle.c: static equilibrium, the roll gradient against
  * ms hs / (K_R - ms g hs), and agreement with the 9-DOF model with frozen unsprung masses in the
@@ -65,34 +65,32 @@ int rr_segel_derivs(const rr_model *m, const rr_model_cache *mc, const double s[
         gam[i] = veh->c_gamma * phi;
         alpha[i] = rr_slip_angle(m, v, r, xi[i], yi[i], delta[i]);
     }
-    /* tyre loads: static + elastic roll moment per axle + link couple (fixed point on Fy) */
-    double fz0[4], fz[4], fy[4], mz[4], fy_sv[4], fx_sv[4], J[4] = {0, 0, 0, 0};
-    memcpy(fz0, mc->fz0, sizeof fz0); /* rr_static_loads */
+    /* tyre loads: static + elastic roll moment per axle + link couple, which depends on Fy(Fz):
+     * solved by rr_solve_loads (the derivation is in sim_internal.h) */
+    double f0[4], fz[4], fy[4], mz[4], fy_sv[4], fx_sv[4];
     const double mroll = sp.k_roll * phi + sp.c_roll * p;
     const double share[2] = {sp.k_roll_front_share, 1.0 - sp.k_roll_front_share};
-    double cd[4], sd[4]; /* the steer angles' cosines and sines, the same every iteration */
+    double cd[4], sd[4]; /* the steer angles' cosines and sines */
     for (int i = 0; i < 4; i++) {
         cd[i] = cos(delta[i]);
         sd[i] = sin(delta[i]);
     }
-    for (int it = 0; it < 4; it++) {
-        for (int ax = 0; ax < 2; ax++) {
-            double t = ax == 0 ? veh->tf : veh->tr;
-            double d_el = share[ax] * mroll / (2.0 * t); /* phi > 0: right side loaded */
-            for (int k = 0; k < 2; k++) {
-                int i = 2 * ax + k;
-                double f0 = fz0[i] + (k == 0 ? -d_el : d_el) - J[i];
-                fz[i] = f0 > 0 ? f0 : 0.0;
-            }
+    for (int ax = 0; ax < 2; ax++) {
+        double t = ax == 0 ? veh->tf : veh->tr;
+        double d_el = share[ax] * mroll / (2.0 * t); /* phi > 0: right side loaded */
+        for (int k = 0; k < 2; k++) {
+            int i = 2 * ax + k;
+            f0[i] = mc->fz0[i] + (k == 0 ? -d_el : d_el); /* rr_static_loads + elastic part */
         }
-        rr_tyre_forces4(m, mc, alpha, gam, fz, fy, mz);
-        for (int i = 0; i < 4; i++) {
-            fy_sv[i] = fy[i] * cd[i];
-            fx_sv[i] = -fy[i] * sd[i];
-        }
-        if (m->opts.load_path == RR_LOAD_PAPER)
-            break;
-        rr_link_couple(m, mc, veh->hra, fy_sv, J);
+    }
+    rr_wheel_loads wl;
+    rr_solve_loads(m, mc, veh->hra, f0, alpha, gam, cd, sd, &wl);
+    for (int i = 0; i < 4; i++) {
+        fz[i] = wl.fz[i];
+        fy[i] = wl.fy[i];
+        mz[i] = wl.mz[i];
+        fy_sv[i] = wl.fy_sv[i];
+        fx_sv[i] = wl.fx_sv[i];
     }
 
     double Q[3] = {0, 0, 0};

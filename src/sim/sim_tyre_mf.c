@@ -1035,12 +1035,13 @@ static RR_V4_INLINE int v4atan_k(v4d x, v4d *out) {
     return 1;
 }
 
-#if defined(__x86_64__)
-__attribute__((target_clones("avx2", "default")))
-#endif
-static int
-axles_lean_v4(const rr_tyre_axles_prep *ap, const double alpha[2], const double gamma[2],
-              const double fz[4], double vx, rr_tyre_force f[4]) {
+/* The body of axles_lean_v4 and axles_lean_v4_dfz. With want_d, also the derivatives of each
+ * wheel's Fy and Mz with respect to its own load (the chain rule through the same expressions;
+ * the value path is the same operations either way, so the same bits). */
+static RR_V4_INLINE int axles_lean_body(const rr_tyre_axles_prep *ap, const double alpha[2],
+                                        const double gamma[2], const double fz[4], double vx,
+                                        rr_tyre_force f[4], int want_d, double dfy_o[4],
+                                        double dmz_o[4]) {
 #define K_(name) v4load(ap->k[AK_##name]) /* a constant of each wheel */
     const v4d fzk = {fz[0], fz[1], fz[2], fz[3]};
     const v4l loaded = fzk > v4splat(0.0);
@@ -1099,16 +1100,78 @@ axles_lean_v4(const rr_tyre_axles_prep *ap, const double alpha[2], const double 
     const v4d q = v4splat(1.0) + brar * brar;
     const v4d rs = v4splat(1.0) / (v4d){sqrt(q[0]), sqrt(q[1]), sqrt(q[2]), sqrt(q[3])};
     const v4d mz = -t0 * fy0 + dr * rs;
-#undef K_
     /* no load: zero forces (mirrored zeros, as the scalar loop) */
     const v4d zero = v4splat(0.0) * m;
     const v4d fyo = v4sel(loaded, fy * m, zero), mzo = v4sel(loaded, mz * m, zero);
+    if (want_d) {
+        /* d/dFz of every term above, in the same order */
+        const v4d one = v4splat(1.0);
+        const v4d d_dfz = one / fz0p;
+        const v4d x2 = x * x;
+        const v4d d_shape = v4splat(2.0) * (one - x2) / ((one + x2) * (one + x2)) / K_(KDEN0);
+        const v4d d_kya = K_(KYA_C) * d_shape;
+        const v4d d_kyg0 = ((K_(PKY6) + K_(PKY7) * dfz) + fzk * K_(PKY7) * d_dfz) * K_(KYG0_C);
+        const v4d gk = v4guard(kya);
+        const v4d d_shy = gsk * (d_kyg0 * gk - kyg0 * d_kya) / (gk * gk);
+        const v4d d_dy =
+            (K_(PDY2) * d_dfz * fzk + (K_(PDY1) + K_(PDY2) * dfz)) * K_(MU_P) * K_(LMUY);
+        const v4d gd = v4guard(cy * dy);
+        const v4d d_by = (d_kya * gd - kya * cy * d_dy) / (gd * gd);
+        const v4d u1 = by * ay, u0 = by * astar;
+        const v4d d_at1 = (d_by * ay + by * d_shy) / (one + u1 * u1);
+        const v4d d_at0 = (d_by * astar) / (one + u0 * u0);
+        v4d c1, c0;
+        if (!v4cos(cy * at1, &c1) || !v4cos(cy * at0, &c0)) {
+            for (int k = 0; k < 4; k++) { /* past the fast range: libm (a derivative only) */
+                c1[k] = cos(cy[k] * at1[k]);
+                c0[k] = cos(cy[k] * at0[k]);
+            }
+        }
+        const v4d d_fy = d_dy * s1 + dy * c1 * cy * d_at1;
+        const v4d d_fy0 = v4sel(gsk != v4splat(0.0), d_dy * s0 + dy * c0 * cy * d_at0, d_fy);
+        const v4d d_t0 = K_(QDZ1) * K_(DT_C) * svv * ctr * cosp;
+        v4d d_drb = v4splat(0.0);
+        if (ap->dr_mode != 0) {
+            const v4d d_drg = (K_(QDZ7) * K_(LRES) +
+                               (K_(QDZ9) * K_(DR_P) + K_(QDZ11) * v4abs(gsk)) * gsk * K_(LKZC)) *
+                              d_dfz;
+            d_drb = v4sel((v4l)K_(DR_LEAN), v4splat(0.0), d_drg);
+        }
+        const v4d d_dr = K_(R0) * K_(LMUY) * svv * cosp * (drb + fzk * d_drb);
+        const v4d d_rs = -rs * rs * rs * brar * K_(BR_C) * d_shy;
+        const v4d d_mz = -(d_t0 * fy0 + t0 * d_fy0) + d_dr * rs + dr * d_rs;
+        const v4d dfyo = v4sel(loaded, d_fy * m, v4splat(0.0));
+        const v4d dmzo = v4sel(loaded, d_mz * m, v4splat(0.0));
+        for (int k = 0; k < 4; k++) {
+            dfy_o[k] = dfyo[k];
+            dmz_o[k] = dmzo[k];
+        }
+    }
+#undef K_
     for (int k = 0; k < 4; k++) {
         f[k].fx = 0.0;
         f[k].fy = fyo[k];
         f[k].mz = mzo[k];
     }
     return 1;
+}
+
+#if defined(__x86_64__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+static int
+axles_lean_v4(const rr_tyre_axles_prep *ap, const double alpha[2], const double gamma[2],
+              const double fz[4], double vx, rr_tyre_force f[4]) {
+    return axles_lean_body(ap, alpha, gamma, fz, vx, f, 0, NULL, NULL);
+}
+
+#if defined(__x86_64__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+static int
+axles_lean_v4_dfz(const rr_tyre_axles_prep *ap, const double alpha[2], const double gamma[2],
+                  const double fz[4], double vx, rr_tyre_force f[4], double dfy[4], double dmz[4]) {
+    return axles_lean_body(ap, alpha, gamma, fz, vx, f, 1, dfy, dmz);
 }
 #endif
 
@@ -1189,6 +1252,17 @@ void rr_tyre_eval_axles_prep(const rr_tyre_axles_prep *a, const double alpha[2],
     }
     rr_tyre_eval_axle_prep(a->front, alpha[0], gamma[0], fz, vx, f);
     rr_tyre_eval_axle_prep(a->rear, alpha[1], gamma[1], fz + 2, vx, f + 2);
+}
+
+int rr_tyre_eval_axles_dfz(const rr_tyre_axles_prep *a, const double alpha[2],
+                           const double gamma[2], const double fz[4], double vx, rr_tyre_force f[4],
+                           double dfy[4], double dmz[4]) {
+    RR_ASSERT(a && a->front && a->rear && alpha && gamma && fz && f && dfy && dmz);
+#if defined(__GNUC__)
+    if (a->lean)
+        return axles_lean_v4_dfz(a, alpha, gamma, fz, vx, f, dfy, dmz);
+#endif
+    return 0;
 }
 
 void rr_tyre_eval_mounted(const rr_tyre_params *p, int vehicle_side, double alpha, double gamma,

@@ -33,7 +33,9 @@
  *   vehicle's sum(Fy)/m so that no acceleration enters the tyre loads. RR_LOAD_PAPER omits the
  *   couple: the tyre loads change only through the springs, as the paper's eqs. 20-21 read.
  *   Frozen unsprung masses (paper figs. 10-11, 16-17): zu_i = 0, Fz_i is the reaction of eq. 20
- *   with d2zu/dt2 = 0, i.e. spring force + unsprung weight + link couple, clipped at 0.
+ *   with d2zu/dt2 = 0, i.e. spring force + unsprung weight + link couple, clipped at 0; the
+ *   couple depends on Fy(Fz), so the loads solve a nonlinear 2x2 system (rr_solve_loads, by
+ *   Newton to convergence; derivation in sim_internal.h).
  *   Slip angles: eqs. 26-27 (alpha_f = (v + a r)/u0 - delta_f, alpha_r = (v - b r)/u0 - delta_r,
  *   which in ISO axes are the ISO-W slip angles), or per wheel from the contact-point velocity
  *   with atan2. Rear roll steer delta_r = C_dphi phi; camber gamma_i = C_gamma phi
@@ -202,22 +204,21 @@ static int derivs9(const rr_model *m, const rr_model_cache *c, const double s[RR
         }
         rr_link_couple(m, c, h_rc, fy_sv, J);
     } else {
-        /* reactions of eq. 20 with zu'' = 0; the link couple depends on Fy(Fz): fixed point */
+        /* reactions of eq. 20 with zu'' = 0 and the link couple, which depends on Fy(Fz): solved
+         * by rr_solve_loads (the derivation is in sim_internal.h) */
+        double f0[4];
+        const double cd4[4] = {cd[0], cd[0], cd[1], cd[1]}, sd4[4] = {sd[0], sd[0], sd[1], sd[1]};
         for (int i = 0; i < 4; i++)
-            J[i] = 0.0;
-        for (int it = 0; it < 4; it++) {
-            for (int i = 0; i < 4; i++) {
-                double react = fs_body[i] + veh->mu[i] * g - J[i];
-                fz[i] = react > 0 ? react : 0.0;
-            }
-            rr_tyre_forces4(m, c, alpha, gam, fz, fy, mz);
-            for (int i = 0; i < 4; i++) {
-                fy_sv[i] = fy[i] * cd[i >> 1];
-                fx_sv[i] = -fy[i] * sd[i >> 1];
-            }
-            if (m->opts.load_path == RR_LOAD_PAPER)
-                break;
-            rr_link_couple(m, c, h_rc, fy_sv, J);
+            f0[i] = fs_body[i] + veh->mu[i] * g;
+        rr_wheel_loads wl;
+        rr_solve_loads(m, c, h_rc, f0, alpha, gam, cd4, sd4, &wl);
+        for (int i = 0; i < 4; i++) {
+            fz[i] = wl.fz[i];
+            fy[i] = wl.fy[i];
+            mz[i] = wl.mz[i];
+            fy_sv[i] = wl.fy_sv[i];
+            fx_sv[i] = wl.fx_sv[i];
+            J[i] = wl.J[i];
         }
     }
 

@@ -140,6 +140,103 @@ void rr_link_couple(const rr_model *m, const rr_model_cache *c, double h_rc, con
     }
 }
 
+/* rr_tyre_forces4 and each wheel's dFy/dFz and dMz/dFz: by the chain rule in the four-lane path,
+ * otherwise by a forward difference (step 1e-6 of the load: a relative error of about 1e-7,
+ * which only slows Newton's last step by that factor; the root it converges to is the same). */
+static void tyre_forces4_dfz(const rr_model *m, const rr_model_cache *c, const double alpha[4],
+                             const double gamma[4], const double fz[4], double fy[4], double mz[4],
+                             double dfy[4], double dmz[4]) {
+    if (alpha[0] == alpha[1] && gamma[0] == gamma[1] && alpha[2] == alpha[3] &&
+        gamma[2] == gamma[3]) {
+        const double al[2] = {alpha[0], alpha[2]}, ga[2] = {gamma[0], gamma[2]};
+        rr_tyre_force f[4];
+        if (rr_tyre_eval_axles_dfz(&c->axles, al, ga, fz, m->u0, f, dfy, dmz)) {
+            for (int i = 0; i < 4; i++) {
+                fy[i] = f[i].fy;
+                mz[i] = m->opts.aligning_moment ? f[i].mz : 0.0;
+                dmz[i] = m->opts.aligning_moment ? dmz[i] : 0.0;
+            }
+            return;
+        }
+    }
+    rr_tyre_forces4(m, c, alpha, gamma, fz, fy, mz);
+    double fp[4], fyp[4], mzp[4];
+    for (int i = 0; i < 4; i++) /* each wheel's forces depend on its own load only */
+        fp[i] = fz[i] + 1e-6 * (fz[i] > 100.0 ? fz[i] : 100.0);
+    rr_tyre_forces4(m, c, alpha, gamma, fp, fyp, mzp);
+    for (int i = 0; i < 4; i++) {
+        dfy[i] = (fyp[i] - fy[i]) / (fp[i] - fz[i]);
+        dmz[i] = (mzp[i] - mz[i]) / (fp[i] - fz[i]);
+    }
+}
+
+/* Tyre loads without wheel dynamics (frozen 9-DOF, 3-DOF): the derivation is in sim_internal.h.
+ * Unknowns: the left wheels' couples x = (J_1, J_3) (J_2 = -J_1, J_4 = -J_3). Residual
+ * R(x) = x - G(S(x)), Newton with the analytic Jacobian I - dG/dx. */
+int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, const double f0[4],
+                   const double alpha[4], const double gamma[4], const double cd[4],
+                   const double sd[4], rr_wheel_loads *w) {
+    const rr_vehicle *veh = &m->veh;
+    const int couple = m->opts.load_path != RR_LOAD_PAPER;
+    double x[2] = {0.0, 0.0}, dfy[4], dmz[4];
+    /* the iteration stops when both residuals are below RR_LOADS_RTOL of their axle's load */
+    const double tol[2] = {RR_LOADS_RTOL * (fabs(f0[0]) + fabs(f0[1])),
+                           RR_LOADS_RTOL * (fabs(f0[2]) + fabs(f0[3]))};
+    const double R0 = veh->tyre_radius, hm = h_rc - R0;
+    const double mtot = c->mtot;
+    w->iters = 0;
+    w->converged = !couple;
+    for (int it = 0; it < RR_LOADS_MAXIT; it++) {
+        for (int i = 0; i < 4; i++) {
+            double react = f0[i] - ((i & 1) ? -x[i >> 1] : x[i >> 1]);
+            w->fz[i] = react > 0 ? react : 0.0;
+        }
+        w->iters++;
+        if (!couple) {
+            rr_tyre_forces4(m, c, alpha, gamma, w->fz, w->fy, w->mz);
+        } else {
+            tyre_forces4_dfz(m, c, alpha, gamma, w->fz, w->fy, w->mz, dfy, dmz);
+        }
+        for (int i = 0; i < 4; i++) {
+            w->fy_sv[i] = w->fy[i] * cd[i];
+            w->fx_sv[i] = -w->fy[i] * sd[i];
+        }
+        rr_link_couple(m, c, h_rc, w->fy_sv, w->J);
+        if (!couple)
+            break;
+        const double R[2] = {x[0] - w->J[0], x[1] - w->J[2]};
+        w->res[0] = R[0];
+        w->res[1] = R[1];
+        if (fabs(R[0]) <= tol[0] && fabs(R[1]) <= tol[1]) {
+            w->converged = 1;
+            break;
+        }
+        /* s_a = dS_a/dx_a: the left load falls by dx, the right one rises (where loaded) */
+        double sa[2];
+        for (int a = 0; a < 2; a++) {
+            const int l = 2 * a, r = 2 * a + 1;
+            sa[a] = (w->fz[r] > 0 ? cd[r] * dfy[r] : 0.0) - (w->fz[l] > 0 ? cd[l] * dfy[l] : 0.0);
+        }
+        /* G_a = (h S_a - (h - R0) mu_a (S_f + S_r) / mtot) / (2 t_a) */
+        double jac[2][2];
+        for (int a = 0; a < 2; a++) {
+            const double t2 = 2.0 * (a == 0 ? veh->tf : veh->tr);
+            const double k = hm * (veh->mu[2 * a] + veh->mu[2 * a + 1]) / mtot;
+            for (int b = 0; b < 2; b++)
+                jac[a][b] = (a == b ? 1.0 : 0.0) - ((a == b ? h_rc : 0.0) - k) * sa[b] / t2;
+        }
+        const double det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
+        if (!(fabs(det) > 1e-9) || !isfinite(det)) { /* no slope to follow: a fixed-point step */
+            x[0] = w->J[0];
+            x[1] = w->J[2];
+            continue;
+        }
+        x[0] -= (jac[1][1] * R[0] - jac[0][1] * R[1]) / det;
+        x[1] -= (jac[0][0] * R[1] - jac[1][0] * R[0]) / det;
+    }
+    return w->converged;
+}
+
 void rr_wheel_outputs(rr_outputs *out, const double delta[4], const double fz[4],
                       const double fy[4], const double mz[4], const double alpha[4],
                       const double gamma[4]) {
