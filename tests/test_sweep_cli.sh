@@ -207,6 +207,32 @@ EOF
     ok "too light a wheel for the step: refused up front at its sweep line" ||
     bad "light wheel: $(cat "$tmp/out")"
 
+# ---- budgets (--max-samples, --max-memory): every case checked before any runs
+cat >"$tmp/budget.yaml" <<EOF
+base: $base
+vary:
+  simulation.duration_s: [1, 3000] # cases 2 and 3: 3000 s at 0.5 ms output = 6000001 samples
+  speed_kmh: [60, 70]
+  simulation.output_dt_s: [0.0005]
+  simulation.dt_s: [0.0005]
+EOF
+"$RR" sweep "$tmp/budget.yaml" -o "$tmp/bu" >"$tmp/out" 2>&1
+[ $? -eq 2 ] && grep -q 'budget.yaml: case 2 (--set simulation.duration_s=3000 --set speed_kmh=60 --set simulation.output_dt_s=0.0005 --set simulation.dt_s=0.0005): the run would write 6000001 output samples .*more than the budget of 5000000; nothing was simulated (--max-samples N raises it' "$tmp/out" &&
+    [ ! -e "$tmp/bu" ] && ok "--max-samples: the largest case refused up front by index and overrides, no directory made" ||
+    bad "samples budget: $(cat "$tmp/out")"
+"$RR" sweep "$tmp/budget.yaml" -o "$tmp/bu" --max-samples 6000001 --keep trajectories --jobs 2 >"$tmp/out" 2>&1
+[ $? -eq 2 ] && grep -q 'case 2 (.*) is estimated to take 5.36 GiB of memory (6000001 samples of 60 channels, 2 trajectories held at once: 2 threads x 1), more than the budget of 4.00 GiB; nothing was started (--max-memory SIZE raises it' "$tmp/out" &&
+    [ ! -e "$tmp/bu" ] && ok "--max-memory: kept trajectories on 2 threads refused up front" ||
+    bad "memory budget: $(cat "$tmp/out")"
+"$RR" sweep "$tmp/budget.yaml" -o "$tmp/bu" --max-samples 6000001 --keep trajectories --jobs 1 --max-memory 2G >"$tmp/out" 2>&1
+[ $? -eq 2 ] && grep -q '2.68 GiB of memory (6000001 samples of 60 channels, 1 trajectory held at once: 1 thread x 1), more than the budget of 2.00 GiB' "$tmp/out" &&
+    ok "--max-memory 2G: one thread's trajectory refused" || bad "memory budget 2G: $(cat "$tmp/out")"
+run 2 "$RR" sweep "$tmp/budget.yaml" -o "$tmp/bu" --max-samples 0
+grep -q -- '--max-samples: expected a whole number' "$tmp/err" && ok "--max-samples 0 is a bad value" || bad "--max-samples 0: $(cat "$tmp/err")"
+run 0 "$RR" sweep "$tmp/budget.yaml" -o "$tmp/bu" --slurm --max-samples 6000001 --max-memory 8G --quiet
+grep -q -- '--keep none --max-samples 6000001 --max-memory 8589934592 ' "$tmp/bu/slurm/sweep.sbatch" &&
+    ok "--slurm passes raised budgets to the array tasks" || bad "slurm budgets: $(grep exec "$tmp/bu/slurm/sweep.sbatch")"
+
 # ---- GNU parallel runs the shards
 if command -v parallel >/dev/null; then
     parallel --will-cite "$RR" sweep "$tmp/grid.yaml" -o "$tmp/par" --shard {}/4 --jobs 1 --quiet ::: 0 1 2 3 &&

@@ -115,6 +115,16 @@ int rr_sweep_run(rr_sweep *sw, const rr_sweep_opts *o, rr_sweep_stats *st, rr_di
  * --slurm writes before submitting). */
 int rr_sweep_prepare_dir(const rr_sweep *sw, const rr_sweep_opts *o, rr_diag *d);
 
+/* The budgets (rr_budget.h: --max-samples, --max-memory) of a hashed sweep, before any case
+ * runs: the output samples of the largest case (duration_s / output_dt_s + 1), and the memory of
+ * the trajectories held at once (rr_sim_memory_estimate of the largest case, times one per worker
+ * thread -- min(jobs, cases) of them -- times two with search:; none with keep none, which holds
+ * no trajectory). Returns RR_OK or RR_ERANGE with d naming the sweep file, the case index and its
+ * overrides, the number, the bound and the option that raises it. Nullable: d. */
+struct rr_budget;
+int rr_sweep_check_budget(const rr_sweep *sw, const struct rr_budget *b, rr_sweep_keep keep,
+                          int jobs, rr_diag *d);
+
 /* Writes DIR/results.csv from DIR/sweep.json and the summaries: checks that every case is present
  * exactly once (in DIR or one of the shard directories, copying those into DIR) with a matching
  * input hash. Missing or conflicting cases are RR_ENOTFOUND / RR_EINVAL naming the first ones.
@@ -133,6 +143,7 @@ typedef struct rr_sweep_slurm_opts {
     int ntasks, cpus_per_task;
     const char *partition, *time_limit;
     rr_sweep_keep keep;
+    const struct rr_budget *budget; /* nullable: bounds other than the defaults are passed on */
 } rr_sweep_slurm_opts;
 int rr_sweep_write_slurm(const rr_sweep *sw, const rr_sweep_slurm_opts *o, rr_diag *d);
 /* Submits both scripts with sbatch (the merge with --dependency=afterok:<array job id>); the job

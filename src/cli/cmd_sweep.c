@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "rollreplay/rr_budget.h"
 #include "rollreplay/rr_sweep.h"
 
 static void usage(FILE *f) {
@@ -41,7 +42,9 @@ static void usage(FILE *f) {
         "                    (stderr; results.csv never holds timings)\n"
         "merge: checks that every case of DIR/sweep.json is present once (in DIR or the shard\n"
         "directories, copied into DIR) and writes DIR/results.csv.\n"
-        "render: chosen cases as one grid video (rollreplay sweep render --help).\n");
+        "render: chosen cases as one grid video (rollreplay sweep render --help).\n"
+        "budgets, checked for every case before any runs (docs/budgets.md):\n");
+    rr_cli_budget_usage(f, RR_CLI_BUDGET_SAMPLES | RR_CLI_BUDGET_MEMORY);
 }
 
 static int bad(const char *opt, const char *val, const char *expected) {
@@ -91,9 +94,18 @@ int cmd_sweep(int argc, char **argv) {
     int jobs = 0, shard_i = 0, shard_n = 0, resume = 0, force = 0, quiet = 0, verbose = 0;
     int slurm = 0, submit = 0, tasks = 0, cpus = 1;
     rr_sweep_keep keep = RR_SWEEP_KEEP_NONE;
+    rr_budget budget;
+    rr_budget_default(&budget);
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
+        int bo = rr_cli_budget_option(argc, argv, &i, RR_CLI_BUDGET_SAMPLES | RR_CLI_BUDGET_MEMORY,
+                                      &budget);
+        if (bo >= 0) {
+            if (bo)
+                return bo;
+            continue;
+        }
         if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
             usage(stdout);
             return 0;
@@ -188,6 +200,10 @@ int cmd_sweep(int argc, char **argv) {
     int st = rr_sweep_create(path, &sw, &d);
     if (st == RR_OK)
         st = rr_sweep_hash_cases(sw, jobs, &d);
+    /* the budgets of every case, before a directory is made or a case runs (a Slurm task runs
+     * with --cpus-per-task threads) */
+    if (st == RR_OK)
+        st = rr_sweep_check_budget(sw, &budget, keep, slurm ? cpus : jobs, &d);
     if (st) {
         rr_cli_error(NULL, st, &d);
         rr_sweep_destroy(sw);
@@ -223,6 +239,7 @@ int cmd_sweep(int argc, char **argv) {
         so.partition = partition;
         so.time_limit = time_limit;
         so.keep = keep;
+        so.budget = &budget;
         st = rr_sweep_prepare_dir(sw, &o, &d);
         if (st == RR_OK)
             st = rr_sweep_write_slurm(sw, &so, &d);

@@ -35,11 +35,15 @@ static const rr_limit limits[RR_LIMIT_COUNT] = {
     [RR_LIMIT_SAMPLES] = {"--max-samples", "N",
                           "refuse a simulation of more than N output samples\n", "5000000",
                           "output samples of a simulation", "5000000 (an hour at 1 kHz)",
-                          "simulate, run", "`duration_s / output_dt_s + 1`, before the run", 1,
-                          2000000000L, "a whole number 1..2000000000"},
+                          "simulate, run, sweep",
+                          "`duration_s / output_dt_s + 1`, before the run; sweep: every case, "
+                          "before any case runs (the largest is named by index and overrides)",
+                          1, 2000000000L, "a whole number 1..2000000000"},
     [RR_LIMIT_MEMORY] = {"--max-memory", "SIZE", "refuse a run estimated to need more memory", "4G",
-                         "estimated memory of a run", "4 GiB", "simulate, run, render, grid",
-                         "simulation: samples x 60 channels x 8 bytes; render: 128 MiB + (24 + 7 x "
+                         "estimated memory of a run", "4 GiB", "simulate, run, render, grid, sweep",
+                         "simulation: samples x 60 channels x 8 bytes; sweep: that of its largest "
+                         "case times the trajectories held at once (one per thread, two with "
+                         "`search:`, none with `--keep none`); render: 128 MiB + (24 + 7 x "
                          "msaa) bytes per pixel (max RSS of llvmpipe renders at 1024^2 and "
                          "2048^2)",
                          1, 0, "a size > 0 in bytes, e.g. 8G, 512M"},

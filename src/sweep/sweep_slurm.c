@@ -15,6 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "rollreplay/rr_budget.h"
 #include "rollreplay/rr_sweep.h"
 #include "sweep_internal.h"
 
@@ -99,7 +100,14 @@ static int write_script(FILE *f, void *user) {
         quoted(f, s->sweep);
         fputs(" -o ", f);
         quoted(f, s->dir);
-        fprintf(f, " --jobs \"${SLURM_CPUS_PER_TASK:-1}\" --keep %s \\\n", keep_name(o->keep));
+        fprintf(f, " --jobs \"${SLURM_CPUS_PER_TASK:-1}\" --keep %s", keep_name(o->keep));
+        rr_budget def;
+        rr_budget_default(&def);
+        if (o->budget && o->budget->max_samples != def.max_samples)
+            fprintf(f, " --max-samples %ld", o->budget->max_samples);
+        if (o->budget && o->budget->max_memory != def.max_memory)
+            fprintf(f, " --max-memory %.17g", o->budget->max_memory);
+        fputs(" \\\n", f);
         fputs("    --shard \"$SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT\" --resume --quiet\n", f);
     }
     return ferror(f) ? RR_EIO : RR_OK;
