@@ -52,6 +52,51 @@ expect_err "--size: expected WxH"
 check "render.size overflowing int" 2 "$RR" run "$SCENE" -o "$tmp/s" --set render.size=4294967312x16
 expect_err "render.size: expected even width and height from 16 to 8192, got 4294967312x16"
 
+# every number of an option is read whole by rr_parse (no hex, no leading space, no junk, no
+# overflow, no inf), with its range, and the message names the option
+printf 't_s,phi_rad\n0,0\n0.1,0.01\n' > "$tmp/two.csv"
+for bad_tol in 'phi=0.1abc' 'phi=1e999' 'phi=0x10' 'phi=0.1:1e999' 'phi=0.1:' 'phi=nan'; do
+    check "compare --tol $bad_tol" 2 "$RR" compare "$tmp/two.csv" "$tmp/two.csv" --tol "$bad_tol"
+    expect_err "^rollreplay: compare: --tol: phi: expected a (relative )?tolerance >= 0 \(a finite number\)"
+done
+for opt in --threshold --max-diff-ratio --alpha; do
+    for v in 0x0.1 ' 0.5' 1e999 0.5x; do
+        check "compare $opt '$v'" 2 "$RR" compare "$tmp/two.csv" "$tmp/two.csv" $opt "$v"
+        expect_err "^rollreplay: compare: $opt: expected .*0..1, got '$v'"
+    done
+done
+for v in '' 99999999999999999999 -1 1.5; do
+    check "compare --max-diff-pixels '$v'" 2 "$RR" compare "$tmp/two.csv" "$tmp/two.csv" --max-diff-pixels "$v"
+    expect_err "^rollreplay: compare: --max-diff-pixels: expected a whole number N >= 0"
+done
+for v in 4294967297,0,1,1 1,2,3 1,2,3,4,5 ' 1,2,3,4' 1,2,-3,4 1,2,3,4x; do
+    check "compare --mask '$v'" 2 "$RR" compare "$tmp/two.csv" "$tmp/two.csv" --mask "$v"
+    expect_err "^rollreplay: compare: --mask: expected X,Y,W,H"
+done
+mkdir -p "$tmp/figrun" && cp "$tmp/two.csv" "$tmp/figrun/trajectory.csv"
+for v in 1e999 0x100 ' 300' 300dpi; do
+    check "figures --dpi '$v'" 2 "$RR" figures "$tmp/figrun" -o "$tmp/fd" --dpi "$v"
+    expect_err "--dpi: expected a resolution from 10 to 2400"
+done
+for v in 0x10x4 6.4x4abc 6.4x 1e999x4 6.4x4x2; do
+    check "figures --size '$v'" 2 "$RR" figures "$tmp/figrun" -o "$tmp/fd" --size "$v"
+    expect_err "--size: expected WxH in inches"
+done
+check "figures --font 1e999" 2 "$RR" figures "$tmp/figrun" -o "$tmp/fd" --font 1e999
+expect_err "--font: expected a size from 3 to 72 pt"
+[ -e "$tmp/fd" ] && bad "a refused figures command wrote $tmp/fd"
+for v in 0:99999999999999999999 1:0 0:5x -1:3 0:; do
+    check "render --frames '$v'" 2 "$RR" render "$tmp/two.csv" -o "$tmp/fr" --frames "$v"
+    expect_err "^rollreplay: --frames: expected A:B"
+done
+for v in 4294967297/2 1/4294967298 0/2x 0/0 2/2 /2; do
+    check "render --shard '$v'" 2 "$RR" render "$tmp/two.csv" -o "$tmp/fr" --shard "$v"
+    expect_err "^rollreplay: --shard: expected I/N"
+    check "sweep --shard '$v'" 2 "$RR" sweep tests/data/good/fishhook.yaml -o "$tmp/fr" --shard "$v"
+    expect_err "--shard: expected I/N"
+done
+[ -e "$tmp/fr" ] && bad "a refused --frames/--shard wrote $tmp/fr"
+
 # infinite trajectory values: an error naming file, line and column ("nan" is the trajectory's
 # "not defined here", written after a tip-over)
 check "inf in a trajectory" 2 "$RR" render tests/data/bad/traj/inf_roll.csv -o "$tmp/n" --size 64x48

@@ -184,7 +184,31 @@ static void test_limits(void) {
     free(rr_test_generated_doc("docs/budgets.md", rr_budget_doc_write, "test_parse"));
 }
 
+/* n numbers joined by a separator, each the whole of its piece */
+static void test_lists(void) {
+    long l[4];
+    double x[2];
+    RR_CHECK(rr_parse_longs("0:120", ':', 2, 0, LONG_MAX, l) == RR_OK && l[0] == 0 && l[1] == 120);
+    RR_CHECK(rr_parse_longs("10,-20,64,48", ',', 4, -100, 100, l) == RR_OK && l[1] == -20 &&
+             l[3] == 48);
+    RR_CHECK(rr_parse_longs("0:99999999999999999999", ':', 2, 0, LONG_MAX, l) == RR_ERANGE);
+    RR_CHECK(rr_parse_longs("4294967297/2", '/', 2, 0, 10000, l) == RR_ERANGE);
+    RR_CHECK(rr_parse_longs("1/2/3", '/', 2, 0, 10, l) == RR_EPARSE);
+    RR_CHECK(rr_parse_longs("1/", '/', 2, 0, 10, l) == RR_EPARSE);
+    RR_CHECK(rr_parse_longs("/1", '/', 2, 0, 10, l) == RR_EPARSE);
+    RR_CHECK(rr_parse_longs("1", '/', 2, 0, 10, l) == RR_EPARSE);
+    RR_CHECK(rr_parse_longs(" 1/2", '/', 2, 0, 10, l) == RR_EPARSE);
+    RR_CHECK(rr_parse_longs("1,2,3", ',', 4, 0, 10, l) == RR_EPARSE);
+    RR_CHECK(rr_parse_longs(NULL, ',', 1, 0, 10, l) == RR_EPARSE);
+    RR_CHECK(rr_parse_doubles("6.4x4", 'x', 2, 1, 40, x) == RR_OK && x[0] == 6.4 && x[1] == 4);
+    RR_CHECK(rr_parse_doubles("0x10x4", 'x', 2, 1, 40, x) == RR_EPARSE);
+    RR_CHECK(rr_parse_doubles("1e999x4", 'x', 2, 1, 40, x) == RR_ERANGE);
+    RR_CHECK(rr_parse_doubles("nanx4", 'x', 2, 1, 40, x) == RR_ENONFINITE);
+    RR_CHECK(rr_parse_doubles("6.4x4abc", 'x', 2, 1, 40, x) == RR_EPARSE);
+}
+
 int main(void) {
+    RR_RUN(test_lists);
     RR_RUN(test_limits);
     RR_RUN(test_budget);
     RR_RUN(test_utf8);

@@ -54,6 +54,13 @@ int rr_parse_int(const char *s, int lo, int hi, int *out);
  * Returns RR_OK, RR_EPARSE or RR_ERANGE; *w, *h only on RR_OK. */
 int rr_parse_size(const char *s, int lo, int hi, int *w, int *h);
 
+/* Parses exactly n numbers separated by sep ("0:120" with ':', "2/8" with '/', "10,20,64,48"
+ * with ',', "6.4x4" with 'x'), each the whole of its piece by rr_parse_long / rr_parse_double in
+ * [lo, hi]. Returns RR_OK, RR_EPARSE (another count, an empty piece, junk), RR_ENONFINITE (a
+ * double piece "nan"/"inf") or RR_ERANGE; out[0..n-1] only on RR_OK. 1 <= n <= 8. */
+int rr_parse_longs(const char *s, char sep, int n, long lo, long hi, long *out);
+int rr_parse_doubles(const char *s, char sep, int n, double lo, double hi, double *out);
+
 #ifdef __cplusplus
 }
 #endif

@@ -6,6 +6,7 @@
  * frames by trajectory time (frames.csv). Comparing nothing is an error, never a pass.
  * Exit status: 0 within tolerance (or updated), 1 different, 2 error. */
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,6 +16,7 @@
 #include "cli.h"
 #include "rollreplay/rr_compare.h"
 #include "rollreplay/rr_io.h"
+#include "rollreplay/rr_parse.h"
 
 static void usage(FILE *f) {
     fprintf(f,
@@ -259,7 +261,6 @@ int cmd_compare(int argc, char **argv) {
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
-        char *end = NULL;
         if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
             usage(stdout);
             return 0;
@@ -269,34 +270,28 @@ int cmd_compare(int argc, char **argv) {
         } else if (!strcmp(a, "--force")) {
             force = 1;
         } else if (!strcmp(a, "--threshold") && v) {
-            o.threshold = strtod(v, &end);
-            if (*end || !(o.threshold >= 0 && o.threshold <= 1)) {
-                fprintf(stderr, "rollreplay: --threshold: expected 0..1, got '%s'\n", v);
-                return 2;
-            }
+            if (rr_parse_double(v, 0, 1, &o.threshold) != RR_OK)
+                return rr_cli_bad_value("compare", a, v, "a number 0..1");
             i++;
         } else if (!strcmp(a, "--include-aa")) {
             o.include_aa = 1;
         } else if (!strcmp(a, "--max-diff-pixels") && v) {
-            o.max_diff_pixels = strtoll(v, &end, 10);
-            if (*end || o.max_diff_pixels < 0) {
-                fprintf(stderr, "rollreplay: --max-diff-pixels: expected N >= 0, got '%s'\n", v);
-                return 2;
-            }
+            long n;
+            if (rr_parse_long(v, 0, LONG_MAX, &n) != RR_OK)
+                return rr_cli_bad_value("compare", a, v, "a whole number N >= 0");
+            o.max_diff_pixels = n;
             i++;
         } else if (!strcmp(a, "--max-diff-ratio") && v) {
-            o.max_diff_ratio = strtod(v, &end);
-            if (*end || !(o.max_diff_ratio >= 0 && o.max_diff_ratio <= 1)) {
-                fprintf(stderr, "rollreplay: --max-diff-ratio: expected 0..1, got '%s'\n", v);
-                return 2;
-            }
+            if (rr_parse_double(v, 0, 1, &o.max_diff_ratio) != RR_OK)
+                return rr_cli_bad_value("compare", a, v, "a fraction 0..1");
             i++;
         } else if (!strcmp(a, "--mask") && v) {
             if (o.n_masks >= RR_COMPARE_MAX_MASKS ||
                 rr_rect_parse(v, &o.masks[o.n_masks]) != RR_OK) {
-                fprintf(stderr, "rollreplay: --mask: expected X,Y,W,H (at most %d), got '%s'\n",
-                        RR_COMPARE_MAX_MASKS, v);
-                return 2;
+                char exp[96];
+                snprintf(exp, sizeof exp, "X,Y,W,H (integers, W and H >= 0; at most %d masks)",
+                         RR_COMPARE_MAX_MASKS);
+                return rr_cli_bad_value("compare", a, v, exp);
             }
             o.n_masks++;
             i++;
@@ -306,11 +301,8 @@ int cmd_compare(int argc, char **argv) {
         } else if (!strcmp(a, "--allow-size-mismatch")) {
             o.allow_size_mismatch = 1;
         } else if (!strcmp(a, "--alpha") && v) {
-            o.alpha = strtod(v, &end);
-            if (*end || !(o.alpha >= 0 && o.alpha <= 1)) {
-                fprintf(stderr, "rollreplay: --alpha: expected 0..1, got '%s'\n", v);
-                return 2;
-            }
+            if (rr_parse_double(v, 0, 1, &o.alpha) != RR_OK)
+                return rr_cli_bad_value("compare", a, v, "an opacity 0..1");
             i++;
         } else if (!strcmp(a, "--tol") && v) {
             if (rr_traj_tol_parse(&to, v, &d) != RR_OK) {

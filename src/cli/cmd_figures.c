@@ -8,6 +8,7 @@
 
 #include "cli.h"
 #include "rollreplay/rr_budget.h"
+#include "rollreplay/rr_parse.h"
 #include "rollreplay/rr_plot.h"
 #include "rollreplay/rr_scene.h"
 
@@ -217,26 +218,22 @@ int cmd_figures(int argc, char **argv) {
             report = v;
         } else if (!strcmp(a, "--dpi")) {
             NEEDV();
-            char *e;
-            dpi = strtod(v, &e);
-            if (*e || !(dpi >= 10 && dpi <= 2400)) {
+            if (rr_parse_double(v, 10, 2400, &dpi) != RR_OK) {
                 status = bad_arg(a, "a resolution from 10 to 2400", v);
                 goto out;
             }
         } else if (!strcmp(a, "--size")) {
             NEEDV();
-            char *e;
-            w_in = strtod(v, &e);
-            if (*e != 'x' || !(w_in >= 1 && w_in <= 40) || (h_in = strtod(e + 1, &e), *e) ||
-                !(h_in >= 1 && h_in <= 40)) {
+            double wh[2];
+            if (rr_parse_doubles(v, 'x', 2, 1, 40, wh) != RR_OK) {
                 status = bad_arg(a, "WxH in inches, each 1 to 40 (e.g. 6.4x4)", v);
                 goto out;
             }
+            w_in = wh[0];
+            h_in = wh[1];
         } else if (!strcmp(a, "--font")) {
             NEEDV();
-            char *e;
-            font = strtod(v, &e);
-            if (*e || !(font >= 3 && font <= 72)) {
+            if (rr_parse_double(v, 3, 72, &font) != RR_OK) {
                 status = bad_arg(a, "a size from 3 to 72 pt", v);
                 goto out;
             }

@@ -3,6 +3,7 @@
  * video, ghost) is rr_replay_render (rr_replay.h, docs/video.md). */
 #ifdef RR_HAVE_REPLAY
 #include <float.h>
+#include <limits.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -361,21 +362,18 @@ static int parse_args(int argc, char **argv, int is_run, render_args *a) {
             a->time_limit = v;
         } else if (!strcmp(o, "--frames")) {
             NEED_VALUE();
-            long fa, fb;
-            char tail;
-            if (sscanf(v, "%ld:%ld%c", &fa, &fb, &tail) != 2 || fa < 0 || fb < fa)
+            long ab[2];
+            if (rr_parse_longs(v, ':', 2, 0, LONG_MAX, ab) != RR_OK || ab[1] < ab[0])
                 return rr_cli_bad_value(NULL, o, v, "A:B, frame indices with 0 <= A <= B");
-            ro->frame_first = fa;
-            ro->frame_last = fb;
+            ro->frame_first = ab[0];
+            ro->frame_last = ab[1];
         } else if (!strcmp(o, "--shard")) {
             NEED_VALUE();
-            int si, sn;
-            char tail;
-            if (sscanf(v, "%d/%d%c", &si, &sn, &tail) != 2 || sn < 1 || sn > 10000 || si < 0 ||
-                si >= sn)
+            long in[2];
+            if (rr_parse_longs(v, '/', 2, 0, 10000, in) != RR_OK || in[1] < 1 || in[0] >= in[1])
                 return rr_cli_bad_value(NULL, o, v, "I/N with 0 <= I < N <= 10000");
-            ro->shard_index = si;
-            ro->shard_count = sn;
+            ro->shard_index = (int)in[0];
+            ro->shard_count = (int)in[1];
         } else if (!strcmp(o, "--quiet")) {
             a->quiet = 1;
         } else if (o[0] == '-' && o[1]) {

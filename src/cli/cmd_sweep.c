@@ -4,6 +4,7 @@
  *                    [--verbose] [--max-samples N] [--max-memory SIZE]
  *   rollreplay sweep merge DIR [SHARD_DIR...]
  *   rollreplay sweep render DIR --cases ... (cmd_sweep_render.c)               */
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -11,6 +12,7 @@
 
 #include "cli.h"
 #include "rollreplay/rr_budget.h"
+#include "rollreplay/rr_parse.h"
 #include "rollreplay/rr_sweep.h"
 
 static void usage(FILE *f) {
@@ -118,10 +120,12 @@ int cmd_sweep(int argc, char **argv) {
                 return bad(a, v ? v : "", "an integer from 1 to 4096");
             i++;
         } else if (!strcmp(a, "--shard")) {
-            char tail = 0;
-            if (!v || sscanf(v, "%d/%d%c", &shard_i, &shard_n, &tail) != 2 || shard_n < 1 ||
-                shard_i < 0 || shard_i >= shard_n)
+            long in[2];
+            if (!v || rr_parse_longs(v, '/', 2, 0, INT_MAX, in) != RR_OK || in[1] < 1 ||
+                in[0] >= in[1])
                 return bad(a, v ? v : "", "I/N with 0 <= I < N");
+            shard_i = (int)in[0];
+            shard_n = (int)in[1];
             i++;
         } else if (!strcmp(a, "--resume")) {
             resume = 1;

@@ -303,3 +303,59 @@ int rr_parse_size(const char *s, int lo, int hi, int *w, int *h) {
     *h = hh;
     return RR_OK;
 }
+
+/* the n pieces of s between seps, each copied into piece[i] (64 bytes); RR_EPARSE when the count
+ * differs, RR_ERANGE when a piece is too long to be a number */
+static int split(const char *s, char sep, int n, char piece[][64]) {
+    if (!s || n < 1 || n > 8)
+        return RR_EPARSE;
+    const char *p = s;
+    for (int i = 0; i < n; i++) {
+        const char *q = i + 1 < n ? strchr(p, sep) : p + strlen(p);
+        if (!q)
+            return RR_EPARSE;
+        if ((size_t)(q - p) >= 64)
+            return RR_ERANGE;
+        memcpy(piece[i], p, (size_t)(q - p));
+        piece[i][q - p] = '\0';
+        p = q + 1;
+    }
+    return strchr(piece[n - 1], sep) ? RR_EPARSE : RR_OK;
+}
+
+/* EPARSE before ENONFINITE before ERANGE: the worst of the pieces */
+static int worse(int a, int b) {
+    static const int rank[] = {RR_EPARSE, RR_ENONFINITE, RR_ERANGE};
+    for (int i = 0; i < 3; i++)
+        if (a == rank[i] || b == rank[i])
+            return rank[i];
+    return a ? a : b;
+}
+
+int rr_parse_longs(const char *s, char sep, int n, long lo, long hi, long *out) {
+    char piece[8][64];
+    int st = split(s, sep, n, piece);
+    if (st)
+        return st;
+    long v[8];
+    for (int i = 0; i < n; i++)
+        st = worse(st, rr_parse_long(piece[i], lo, hi, &v[i]));
+    if (st)
+        return st;
+    memcpy(out, v, sizeof *v * (size_t)n);
+    return RR_OK;
+}
+
+int rr_parse_doubles(const char *s, char sep, int n, double lo, double hi, double *out) {
+    char piece[8][64];
+    int st = split(s, sep, n, piece);
+    if (st)
+        return st;
+    double v[8];
+    for (int i = 0; i < n; i++)
+        st = worse(st, rr_parse_double(piece[i], lo, hi, &v[i]));
+    if (st)
+        return st;
+    memcpy(out, v, sizeof *v * (size_t)n);
+    return RR_OK;
+}

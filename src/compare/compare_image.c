@@ -18,6 +18,7 @@
 #include <string.h>
 
 #include "rollreplay/rr_compare.h"
+#include "rollreplay/rr_parse.h"
 
 #define YIQ_MAX_DELTA 35215.0
 #define SSIM_WIN 8
@@ -40,13 +41,14 @@ void rr_image_compare_opts_default(rr_image_compare_opts *o) {
 }
 
 int rr_rect_parse(const char *s, rr_rect *r) {
-    int x, y, w, h, n = 0;
-    if (!s || sscanf(s, "%d,%d,%d,%d%n", &x, &y, &w, &h, &n) != 4 || s[n] != '\0' || w < 0 || h < 0)
+    /* each the whole of its piece (rr_parse); 2^24 keeps x + w inside an int */
+    long v[4];
+    if (rr_parse_longs(s, ',', 4, -(1L << 24), 1L << 24, v) != RR_OK || v[2] < 0 || v[3] < 0)
         return RR_EINVAL;
-    r->x = x;
-    r->y = y;
-    r->w = w;
-    r->h = h;
+    r->x = (int)v[0];
+    r->y = (int)v[1];
+    r->w = (int)v[2];
+    r->h = (int)v[3];
     return RR_OK;
 }
 

@@ -5,6 +5,7 @@
 #include <csv.h>
 #include <dirent.h>
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -17,6 +18,7 @@
 
 #include "rollreplay/rr_compare.h"
 #include "rollreplay/rr_io.h"
+#include "rollreplay/rr_parse.h"
 
 void rr_frames_info_free(rr_frames_info *fi) {
     if (!fi)
@@ -55,9 +57,8 @@ static void on_field(void *s, size_t len, void *user) {
         size_t k = len < sizeof buf - 1 ? len : sizeof buf - 1;
         memcpy(buf, s, k);
         buf[k] = '\0';
-        char *end = NULL;
-        double v = strtod(buf, &end);
-        if (end == buf)
+        double v; /* the whole cell, finite (rr_parse), else not a time */
+        if (rr_parse_double(buf, -DBL_MAX, DBL_MAX, &v) != RR_OK)
             v = NAN;
         if (c->n == c->cap) {
             long nc = c->cap ? 2 * c->cap : 256;

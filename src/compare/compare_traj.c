@@ -4,12 +4,14 @@
  * Same time grid (same rows, same t within t_tol): row against row. Otherwise B is sampled at
  * A's times with rr_traj_sample (linear, flags held) over the common span; the result says so.
  */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "rollreplay/rr_compare.h"
+#include "rollreplay/rr_parse.h"
 
 void rr_traj_compare_opts_default(rr_traj_compare_opts *o) {
     memset(o, 0, sizeof *o);
@@ -29,22 +31,22 @@ int rr_traj_tol_parse(rr_traj_compare_opts *o, const char *spec, rr_diag *d) {
     }
     memcpy(name, spec, (size_t)(eq - spec));
     name[eq - spec] = '\0';
-    char *end;
-    double ab = strtod(eq + 1, &end), rel = -1;
-    if (end == eq + 1 || !(ab >= 0)) {
-        rr_diag_set(d, "--tol", 0, name, "a tolerance >= 0", eq + 1, NULL);
+    /* ABS and REL each the whole of its piece, finite and >= 0 (rr_parse) */
+    char abs_s[64] = "";
+    const char *colon = strchr(eq + 1, ':');
+    size_t al = colon ? (size_t)(colon - (eq + 1)) : strlen(eq + 1);
+    double ab = -1, rel = -1;
+    if (al < sizeof abs_s) {
+        memcpy(abs_s, eq + 1, al);
+        abs_s[al] = '\0';
+    }
+    if (al >= sizeof abs_s || rr_parse_double(abs_s, 0, DBL_MAX, &ab) != RR_OK) {
+        rr_diag_set(d, "--tol", 0, name, "a tolerance >= 0 (a finite number)", eq + 1, NULL);
         return RR_EINVAL;
     }
-    if (*end == ':') {
-        const char *r = end + 1;
-        rel = strtod(r, &end);
-        if (end == r || !(rel >= 0)) {
-            rr_diag_set(d, "--tol", 0, name, "a relative tolerance >= 0", r, NULL);
-            return RR_EINVAL;
-        }
-    }
-    if (*end != '\0') {
-        rr_diag_set(d, "--tol", 0, name, "CHANNEL=ABS[:REL]", spec, NULL);
+    if (colon && rr_parse_double(colon + 1, 0, DBL_MAX, &rel) != RR_OK) {
+        rr_diag_set(d, "--tol", 0, name, "a relative tolerance >= 0 (a finite number)", colon + 1,
+                    NULL);
         return RR_EINVAL;
     }
     int lo = 0, hi = RR_TRAJ_NCH;

@@ -4,6 +4,7 @@
  * are errors. Run paths are relative to the working directory (where "rollreplay run" writes
  * out/<scene>), not to the spec file. Nothing is read from the runs here (plot_runs.c does it).
  */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -76,9 +77,8 @@ static int get_num(ctx *c, struct fy_node *n, const char *key, double lo, double
     if (fy_node_get_type(n) != FYNT_SCALAR)
         return fail(c, n, key, "a number", type_name(n));
     const char *s = fy_node_get_scalar0(n);
-    char *end = NULL;
-    double v = s ? strtod(s, &end) : NAN;
-    if (!s || end == s || *end || !isfinite(v))
+    double v; /* the whole scalar, finite (rr_parse) */
+    if (!s || rr_parse_double(s, -DBL_MAX, DBL_MAX, &v) != RR_OK)
         return fail(c, n, key, "a number", s ? s : "nothing");
     if (v < lo || v > hi) {
         char exp[96];
