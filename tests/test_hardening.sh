@@ -297,6 +297,31 @@ check "compare failing after the report was begun" 2 "$RR" compare "$tmp/o1" "$t
 left=$(find "$tmp/cp" -maxdepth 1 -name '.*.tmp' | wc -l)
 [ "$left" -eq 0 ] && ok "no temporary directory left beside DIFFDIR" ||
     { bad "temporaries left:"; find "$tmp/cp" -maxdepth 1 -name '.*.tmp'; }
+# compare reads a PNG's size from its header and refuses one over the pixel budget before
+# decoding it (a 1 MB PNG of 16384 x 16384 zeros took 3 GB and 32 s); --max-pixels raises it
+HUGE=tests/data/bad/png/huge_16384x16384.png
+check "compare: a PNG over the pixel budget" 2 "$RR" compare "$HUGE" "$HUGE"
+expect_err "huge_16384x16384.png: a frame of 16384x16384 is 268435456 pixels, more than the budget of 16777216 pixels per frame \(--max-pixels N raises it\)"
+mkdir -p "$tmp/hd1" "$tmp/hd2" && cp "$HUGE" "$tmp/hd1/frame_000000.png" && cp "$HUGE" "$tmp/hd2/frame_000000.png"
+check "compare: frames over the pixel budget" 2 "$RR" compare "$tmp/hd1" "$tmp/hd2" --quiet
+expect_err "frame_000000.png: a frame of 16384x16384 is 268435456 pixels"
+check "compare --mask-image over the pixel budget" 2 "$RR" compare "$tmp/hd1" "$tmp/hd2" --mask-image "$HUGE"
+expect_err "^rollreplay: --mask-image: .*huge_16384x16384.png: a frame of 16384x16384"
+check "compare --max-pixels junk" 2 "$RR" compare "$HUGE" "$HUGE" --max-pixels 1e9
+expect_err "^rollreplay: --max-pixels: expected a pixel count 1..67108864, got '1e9'"
+# a report that cannot be written (a full disk) names DIFFDIR's file, not the temporary, and the
+# verdict is "error"
+mkdir -p "$tmp/run0" && cp "$tmp/three.csv" "$tmp/run0/trajectory.csv"
+if unshare -r -m true 2>/dev/null; then
+    check "compare: a report on a full disk" 2 unshare -r -m sh -c \
+        "mount -t tmpfs -o size=4k tmpfs '$tmp/tiny' && exec '$RR' compare '$tmp/run0' '$tmp/run0' -o '$tmp/tiny/cmp' --quiet"
+    expect_err "tiny/cmp/(report.json|index.html): writing failed: No space left on device"
+    refute_err "\.tmp/"
+    grep -qx "compare: error" "$tmp/out" && ok "the verdict is error" || { bad "verdict"; cat "$tmp/out"; }
+else
+    echo "skip compare on a full disk: no private mount namespace here"
+fi
+
 # figures: every figure file and the report
 mkdir -p "$tmp/run1" && cp "$tmp/three.csv" "$tmp/run1/trajectory.csv"
 FIG="figures $tmp/run1 -c phi -f png --dpi 30 --size 3x2 --report R.md --quiet"

@@ -19,6 +19,7 @@
 #ifndef RR_COMPARE_H
 #define RR_COMPARE_H
 
+#include "rr_budget.h"
 #include "rr_common.h"
 #include "rr_traj.h"
 
@@ -49,10 +50,18 @@ typedef struct rr_image_compare_opts {
     uint8_t diff_color_alt[3]; /* counted differences where B is darker; default red */
     uint8_t aa_color[3];       /* anti-aliasing, not counted; default yellow */
     uint8_t mask_color[3];     /* masked pixels (tint); default blue */
+    long long max_pixels;      /* a PNG whose header says more pixels is not decoded (an error
+                                  frame naming --max-pixels); default RR_BUDGET_PIXELS */
 } rr_image_compare_opts;
 
 /* Fills the defaults above. */
 void rr_image_compare_opts_default(rr_image_compare_opts *o);
+
+/* The pixel budget of a PNG file from its header, before it is decoded (a 1 MB file may say
+ * 16384 x 16384: 1 GiB of RGBA): RR_ERANGE with d naming the file, the size, the bound and
+ * --max-pixels when width x height > max_pixels; RR_OK otherwise, also for a file that is not
+ * a PNG or cannot be read (rr_png_read says why). Nullable: d. */
+int rr_png_check_pixels(const char *path, long long max_pixels, rr_diag *d);
 
 typedef struct rr_image_stats {
     int w, h;             /* compared area: the larger of both sizes */

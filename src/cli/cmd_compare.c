@@ -14,6 +14,7 @@
 #include <sys/stat.h>
 
 #include "cli.h"
+#include "rollreplay/rr_budget.h"
 #include "rollreplay/rr_compare.h"
 #include "rollreplay/rr_io.h"
 #include "rollreplay/rr_parse.h"
@@ -49,6 +50,8 @@ static void usage(FILE *f) {
             "  --verbose                every channel out of tolerance, not only the worst\n"
             "  --quiet                  print only the verdict line\n"
             "Nothing compared (no frame pair, no trajectory row) is an error (exit 2).\n");
+    rr_cli_budget_usage(f, RR_CLI_BUDGET_PIXELS);
+    fprintf(f, "                      (read from each PNG's header before it is decoded)\n");
 }
 
 static int is_dir(const char *p) {
@@ -201,6 +204,17 @@ static void print_traj(const rr_traj_diff *t, int quiet, int verbose) {
     }
 }
 
+/* a message about a file in the report's temporary directory names the file in DIFFDIR (the
+ * temporary's random name means nothing to the user and is gone after the failure) */
+static void name_in_diffdir(rr_diag *d, const char *tmp, const char *diffdir) {
+    size_t n = tmp ? strlen(tmp) : 0;
+    if (!n || strncmp(d->file, tmp, n) || (d->file[n] != '/' && d->file[n] != '\0'))
+        return;
+    char buf[sizeof d->file];
+    snprintf(buf, sizeof buf, "%.300s%.200s", diffdir, d->file + n);
+    memcpy(d->file, buf, sizeof buf);
+}
+
 /* copies B's frames that differ or are new over A's; lists each. Returns 0 or 2. */
 static int update_frames(const char *dir_a, const char *dir_b, const rr_frameset_diff *fs,
                          int single_file) {
@@ -258,9 +272,17 @@ int cmd_compare(int argc, char **argv) {
     rr_traj_compare_opts_default(&to);
     rr_diag d;
     rr_diag_clear(&d);
+    rr_budget budget;
+    rr_budget_default(&budget);
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
+        int bo = rr_cli_budget_option(argc, argv, &i, RR_CLI_BUDGET_PIXELS, &budget);
+        if (bo >= 0) {
+            if (bo)
+                return bo;
+            continue;
+        }
         if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
             usage(stdout);
             return 0;
@@ -336,9 +358,12 @@ int cmd_compare(int argc, char **argv) {
         return 2;
     }
 
+    o.max_pixels = budget.max_pixels;
     rr_image mask = {0};
     if (mask_png) {
-        int st = rr_png_read(mask_png, &mask, &d);
+        int st = rr_png_check_pixels(mask_png, o.max_pixels, &d);
+        if (st == RR_OK)
+            st = rr_png_read(mask_png, &mask, &d);
         if (st != RR_OK) {
             rr_cli_error("--mask-image", st, &d);
             return 2;
@@ -555,6 +580,7 @@ int cmd_compare(int argc, char **argv) {
     }
     rr_image_free(&mask);
     if (st != RR_OK) {
+        name_in_diffdir(&d, tmpdir, diffdir);
         rr_cli_error("compare", st, &d);
         goto out;
     }
@@ -606,8 +632,10 @@ int cmd_compare(int argc, char **argv) {
         if (st == RR_OK)
             st = rr_compare_diffdir_commit(diffdir, tmpdir, force, &d);
         if (st != RR_OK) {
+            name_in_diffdir(&d, tmpdir, diffdir);
             rr_cli_error("compare: report", st, &d);
             status = 2;
+            verdict = rr_compare_verdict(kind, tdp, fsp, status); /* not "within tolerance" */
         } else {
             tmpdir[0] = '\0';
             if (!quiet)

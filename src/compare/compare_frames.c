@@ -171,7 +171,12 @@ static int compare_pair(const char *pa, const char *pb, const rr_image_compare_o
     rr_diag_clear(&dg);
     rr_image_free(&w->a);
     rr_image_free(&w->b);
-    int rc = rr_png_read(pa, &w->a, &dg);
+    long long mp = opts->max_pixels > 0 ? opts->max_pixels : RR_BUDGET_PIXELS;
+    int rc = rr_png_check_pixels(pa, mp, &dg);
+    if (rc == RR_OK)
+        rc = rr_png_check_pixels(pb, mp, &dg);
+    if (rc == RR_OK)
+        rc = rr_png_read(pa, &w->a, &dg);
     if (rc == RR_OK)
         rc = rr_png_read(pb, &w->b, &dg);
     if (rc != RR_OK) {

@@ -32,12 +32,35 @@ void rr_image_compare_opts_default(rr_image_compare_opts *o) {
     o->max_diff_pixels = -1;
     o->max_diff_ratio = -1;
     o->alpha = 0.1;
+    o->max_pixels = RR_BUDGET_PIXELS;
     o->diff_color[0] = 255;
     o->diff_color_alt[0] = 255;
     o->aa_color[0] = 255;
     o->aa_color[1] = 255;
     o->mask_color[2] = 255;
     o->mask_color[1] = 96;
+}
+
+int rr_png_check_pixels(const char *path, long long max_pixels, rr_diag *d) {
+    static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    unsigned char h[24];
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return RR_OK;
+    size_t got = fread(h, 1, sizeof h, f);
+    fclose(f);
+    if (got < sizeof h || memcmp(h, sig, 8) || memcmp(h + 12, "IHDR", 4))
+        return RR_OK;
+    long long w = (long long)h[16] << 24 | h[17] << 16 | h[18] << 8 | h[19];
+    long long ht = (long long)h[20] << 24 | h[21] << 16 | h[22] << 8 | h[23];
+    rr_budget b;
+    rr_budget_default(&b);
+    b.max_pixels = max_pixels;
+    if (rr_budget_check_pixels(&b, w, ht, d) == RR_OK)
+        return RR_OK;
+    if (d)
+        snprintf(d->file, sizeof d->file, "%s", path);
+    return RR_ERANGE;
 }
 
 int rr_rect_parse(const char *s, rr_rect *r) {
