@@ -2,6 +2,8 @@
 #ifndef RR_SIM_INTERNAL_H
 #define RR_SIM_INTERNAL_H
 
+#include <math.h>
+
 #include "rollreplay/rr_sim.h"
 
 /* Model constants the derivative needs at every call, computed once per run by
@@ -29,15 +31,75 @@ int rr_derivs_cached(const rr_model *m, const rr_model_cache *c, const double s[
 /* Solves the n x n SPD system A x = b in place by Cholesky: RR_OK, or RR_ENONFINITE if A is not
  * SPD. */
 int rr_chol_solve(int n, double A[5][5], double b[5]);
-/* Slip angle of a wheel at (xi, yi) steered by delta: eqs. 26-27 or atan2 (model option). */
-double rr_slip_angle(const rr_model *m, double v, double r, double xi, double yi, double delta);
-/* Tyre lateral forces and aligning moments of the four wheels from loads fz (>= 0). */
-void rr_tyre_forces4(const rr_model *m, const rr_model_cache *c, const double alpha[4],
-                     const double gamma[4], const double fz[4], double fy[4], double mz[4]);
+/* Slip angle of a wheel at (xi, yi) steered by delta (ISO-W, tyre axes of the steered wheel):
+ * eqs. 26-27 or atan2 (model option). */
+static inline double rr_slip_angle(const rr_model *m, double v, double r, double xi, double yi,
+                                   double delta) {
+    if (m->opts.slip == RR_SLIP_ATAN2) {
+        double vx = m->u0 - r * yi, vy = v + r * xi;
+        double vxw = vx * cos(delta) + vy * sin(delta);
+        double vyw = -vx * sin(delta) + vy * cos(delta);
+        return atan2(vyw, fabs(vxw));
+    }
+    return (v + r * xi) / m->u0 - delta; /* eqs. 26-27 */
+}
+
+/* Tyre lateral forces and aligning moments of the four wheels from loads fz (>= 0). Inline, like
+ * rr_link_couple: both run at every derivative. An axle whose two wheels see the same
+ * alpha and gamma (always with the paper's slip formula) is evaluated as a pair: same results,
+ * tan(alpha) and sin(gamma) taken once. */
+static inline void rr_tyre_forces4(const rr_model *m, const rr_model_cache *c,
+                                   const double alpha[4], const double gamma[4], const double fz[4],
+                                   double fy[4], double mz[4]) {
+    if (alpha[0] == alpha[1] && gamma[0] == gamma[1] && alpha[2] == alpha[3] &&
+        gamma[2] == gamma[3]) { /* both axles as pairs, evaluated side by side */
+        const double al[2] = {alpha[0], alpha[2]}, ga[2] = {gamma[0], gamma[2]};
+        rr_tyre_force f[4];
+        rr_tyre_eval_axles_prep(&c->axles, al, ga, fz, m->u0, f);
+        for (int i = 0; i < 4; i++) {
+            fy[i] = f[i].fy;
+            mz[i] = m->opts.aligning_moment ? f[i].mz : 0.0;
+        }
+        return;
+    }
+    for (int ax = 0; ax < 2; ax++) {
+        const int l = 2 * ax, rgt = 2 * ax + 1;
+        rr_tyre_force f[2];
+        if (alpha[l] == alpha[rgt] && gamma[l] == gamma[rgt]) {
+            rr_tyre_eval_axle_prep(&c->tyre[ax], alpha[l], gamma[l], &fz[l], m->u0, f);
+        } else {
+            rr_tyre_eval_mounted_prep(&c->tyre[ax], +1, alpha[l], gamma[l], fz[l], m->u0, &f[0]);
+            rr_tyre_eval_mounted_prep(&c->tyre[ax], -1, alpha[rgt], gamma[rgt], fz[rgt], m->u0,
+                                      &f[1]);
+        }
+        for (int k = 0; k < 2; k++) {
+            fy[l + k] = f[k].fy;
+            mz[l + k] = m->opts.aligning_moment ? f[k].mz : 0.0;
+        }
+    }
+}
+
 /* Roll-axis load path: vertical link couple per wheel (upward on unsprung mass i), 0 for the
  * paper load path. */
-void rr_link_couple(const rr_model *m, const rr_model_cache *c, double h_rc, const double fy_sv[4],
-                    double J[4]);
+static inline void rr_link_couple(const rr_model *m, const rr_model_cache *c, double h_rc,
+                                  const double fy_sv[4], double J[4]) {
+    const rr_vehicle *veh = &m->veh;
+    if (m->opts.load_path == RR_LOAD_PAPER) {
+        J[0] = J[1] = J[2] = J[3] = 0.0;
+        return;
+    }
+    const double mtot = c->mtot;
+    double ay = (fy_sv[0] + fy_sv[1] + fy_sv[2] + fy_sv[3]) / mtot;
+    double R0 = veh->tyre_radius;
+    for (int ax = 0; ax < 2; ax++) {
+        int l = 2 * ax, rgt = 2 * ax + 1;
+        double t = ax == 0 ? veh->tf : veh->tr;
+        double M = h_rc * (fy_sv[l] + fy_sv[rgt]) - (h_rc - R0) * (veh->mu[l] + veh->mu[rgt]) * ay;
+        J[l] = M / (2.0 * t);    /* pushes the left unsprung mass up ... */
+        J[rgt] = -M / (2.0 * t); /* ... and the right one down when M > 0 (left turn) */
+    }
+}
+
 /* Tyre loads of the models without wheel dynamics: the 9-DOF model with frozen unsprung masses
  * and the 3-DOF model.
  *

@@ -57,9 +57,16 @@
 
 /* The 5x5 SPD solve of the 9-DOF model as an LDL^T factorisation written out: no square roots
  * and five divisions (the reciprocals of the pivots) instead of Cholesky's five roots and twenty
- * divisions, which form the longest dependency chain of a derivative evaluation. Returns 0, or
- * -1 if A is not positive definite (a pivot <= 0). Reads the lower triangle. */
-static int ldl_solve5(double A[5][5], double b[5]) {
+ * divisions, which form the longest dependency chain of a derivative evaluation. Split in the
+ * factorisation, which needs the mass matrix only (roll and pitch), and the substitutions, which
+ * need the forces: derivs9 factors before the tyre forces are evaluated, so that the two
+ * dependency chains overlap in the processor. ldl_factor5 returns 0, or -1 if A is not positive
+ * definite (a pivot <= 0); it reads the lower triangle. */
+typedef struct ldl5 {
+    double i0, i1, i2, i3, i4;                               /* reciprocals of the pivots */
+    double l10, l20, l30, l40, l21, l31, l41, l32, l42, l43; /* L below the diagonal */
+} ldl5;
+static inline int ldl_factor5(double A[5][5], ldl5 *F) {
     const double d0 = A[0][0];
     if (!(d0 > 0))
         return -1;
@@ -88,29 +95,51 @@ static int ldl_solve5(double A[5][5], double b[5]) {
     const double d4 = A[4][4] - l40 * A[4][0] - l41 * u41 - l42 * u42 - l43 * u43;
     if (!(d4 > 0))
         return -1;
-    const double i4 = 1.0 / d4;
-    /* L z = b, then D y = z, then L^T x = y */
-    const double z0 = b[0];
-    const double z1 = b[1] - l10 * z0;
-    const double z2 = b[2] - l20 * z0 - l21 * z1;
-    const double z3 = b[3] - l30 * z0 - l31 * z1 - l32 * z2;
-    const double z4 = b[4] - l40 * z0 - l41 * z1 - l42 * z2 - l43 * z3;
-    b[4] = z4 * i4;
-    b[3] = z3 * i3 - l43 * b[4];
-    b[2] = z2 * i2 - l32 * b[3] - l42 * b[4];
-    b[1] = z1 * i1 - l21 * b[2] - l31 * b[3] - l41 * b[4];
-    b[0] = z0 * i0 - l10 * b[1] - l20 * b[2] - l30 * b[3] - l40 * b[4];
+    F->i0 = i0;
+    F->i1 = i1;
+    F->i2 = i2;
+    F->i3 = i3;
+    F->i4 = 1.0 / d4;
+    F->l10 = l10;
+    F->l20 = l20;
+    F->l30 = l30;
+    F->l40 = l40;
+    F->l21 = l21;
+    F->l31 = l31;
+    F->l41 = l41;
+    F->l32 = l32;
+    F->l42 = l42;
+    F->l43 = l43;
     return 0;
+}
+/* L z = b, then D y = z, then L^T x = y (b becomes x) */
+static inline void ldl_subst5(const ldl5 *F, double b[5]) {
+    const double z0 = b[0];
+    const double z1 = b[1] - F->l10 * z0;
+    const double z2 = b[2] - F->l20 * z0 - F->l21 * z1;
+    const double z3 = b[3] - F->l30 * z0 - F->l31 * z1 - F->l32 * z2;
+    const double z4 = b[4] - F->l40 * z0 - F->l41 * z1 - F->l42 * z2 - F->l43 * z3;
+    b[4] = z4 * F->i4;
+    b[3] = z3 * F->i3 - F->l43 * b[4];
+    b[2] = z2 * F->i2 - F->l32 * b[3] - F->l42 * b[4];
+    b[1] = z1 * F->i1 - F->l21 * b[2] - F->l31 * b[3] - F->l41 * b[4];
+    b[0] = z0 * F->i0 - F->l10 * b[1] - F->l20 * b[2] - F->l30 * b[3] - F->l40 * b[4];
 }
 
 /* ------------------------------------------------------------------------------ 9-DOF */
-static int derivs9(const rr_model *m, const rr_model_cache *c, const double s[RR_NSTATE],
-                   double swa, double ds[RR_NSTATE], rr_outputs *out) {
+#if defined(__GNUC__)
+#define RR_ALWAYS_INLINE_ inline __attribute__((always_inline))
+#else
+#define RR_ALWAYS_INLINE_ inline
+#endif
+/* The 9-DOF derivative; frozen is a constant in each of the two instances below. */
+static RR_ALWAYS_INLINE_ int derivs9_body(const rr_model *m, const rr_model_cache *c,
+                                          const double s[RR_NSTATE], double swa,
+                                          double ds[RR_NSTATE], rr_outputs *out, const int frozen) {
     const rr_vehicle *veh = &m->veh;
     const double u0 = m->u0, g = RR_G, hs = veh->hs, ms = veh->ms;
     const double v = s[RR_S_V], r = s[RR_S_R], zs = s[RR_S_ZS], w = s[RR_S_W];
     const double phi = s[RR_S_PHI], p = s[RR_S_P], th = s[RR_S_THETA], q = s[RR_S_Q];
-    const int frozen = m->opts.frozen_unsprung;
     /* sines and cosines of roll, pitch, the front and rear steer angles and yaw, in one call */
     double delta[4];
     delta[0] = delta[1] = swa / veh->steer_ratio;
@@ -161,6 +190,42 @@ static int derivs9(const rr_model *m, const rr_model_cache *c, const double s[RR
     gyro[0] = om[1] * Iom[2] - om[2] * Iom[1];
     gyro[1] = om[2] * Iom[0] - om[0] * Iom[2];
     gyro[2] = om[0] * Iom[1] - om[1] * Iom[0];
+
+    /* mass matrix M[k][l] = ms V_k.V_l + W_k.I W_l (and below the right-hand side
+     * f[k] = Q[k] - ms V_k.Arem - W_k.(I arem + om x I om)), written out for the nonzero
+     * components of the partial velocities above (rt[1] = 0); factored here, before the
+     * forces (ldl_factor5) */
+    double M[5][5], IWq[3], IWr[3];
+    RR_IMUL_(Wq, IWq);
+    RR_IMUL_(Wr, IWr);
+#undef RR_IMUL_
+    const double Tin[3] = {Iarem[0] + gyro[0], Iarem[1] + gyro[1], Iarem[2] + gyro[2]};
+    M[0][0] = ms;
+    M[0][1] = 0.0;
+    M[0][2] = ms * rp[1];
+    M[0][3] = 0.0;
+    M[0][4] = ms * Vr[1];
+    M[1][1] = ms;
+    M[1][2] = ms * rp[2];
+    M[1][3] = ms * rt[2];
+    M[1][4] = 0.0;
+    M[2][2] = ms * (rp[0] * rp[0] + rp[1] * rp[1] + rp[2] * rp[2]) + Ixx;
+    M[2][3] = ms * (rp[0] * rt[0] + rp[2] * rt[2]) + IWq[0];
+    M[2][4] = ms * (rp[0] * Vr[0] + rp[1] * Vr[1]) + IWr[0];
+    M[3][3] = ms * (rt[0] * rt[0] + rt[2] * rt[2]) + Wq[1] * IWq[1] + Wq[2] * IWq[2];
+    M[3][4] = ms * (rt[0] * Vr[0]) + Wq[1] * IWr[1] + Wq[2] * IWr[2];
+    M[4][4] =
+        ms * (Vr[0] * Vr[0] + Vr[1] * Vr[1]) + Wr[0] * IWr[0] + Wr[1] * IWr[1] + Wr[2] * IWr[2];
+    /* the unsprung masses' share (lateral and yaw with the frame; see below) */
+    M[0][0] += c->mu_sum;
+    M[0][4] += c->mu_x;
+    M[4][4] += c->mu_izz;
+    for (int k = 1; k < 5; k++) /* symmetric: ldl_factor5 reads the lower triangle */
+        for (int l = 0; l < k; l++)
+            M[k][l] = M[l][k];
+    ldl5 F;
+    if (ldl_factor5(M, &F) != 0)
+        return RR_ENONFINITE;
 
     /* suspension: extension, rate and force on the body (upward) */
     double fs_body[4], dz_dp[4], dz_dq[4];
@@ -222,7 +287,8 @@ static int derivs9(const rr_model *m, const rr_model_cache *c, const double s[RR
         }
     }
 
-    /* generalised forces (v, w, p, q, r) */
+    /* generalised forces (v, w, p, q, r) and the right-hand side */
+    double f[5];
     double Q[5] = {0, 0, 0, 0, 0};
     Q[1] = -ms * g;
     Q[2] = ms * g * hs * sf * ct;
@@ -235,30 +301,6 @@ static int derivs9(const rr_model *m, const rr_model_cache *c, const double s[RR
         Q[4] += xi[i] * fy_sv[i] - yi[i] * fx_sv[i] + mz[i];
     }
 
-    /* mass matrix M[k][l] = ms V_k.V_l + W_k.I W_l and right-hand side
-     * f[k] = Q[k] - ms V_k.Arem - W_k.(I arem + om x I om), written out for the nonzero
-     * components of the partial velocities above (rt[1] = 0) */
-    double M[5][5], f[5], IWq[3], IWr[3];
-    RR_IMUL_(Wq, IWq);
-    RR_IMUL_(Wr, IWr);
-#undef RR_IMUL_
-    const double Tin[3] = {Iarem[0] + gyro[0], Iarem[1] + gyro[1], Iarem[2] + gyro[2]};
-    M[0][0] = ms;
-    M[0][1] = 0.0;
-    M[0][2] = ms * rp[1];
-    M[0][3] = 0.0;
-    M[0][4] = ms * Vr[1];
-    M[1][1] = ms;
-    M[1][2] = ms * rp[2];
-    M[1][3] = ms * rt[2];
-    M[1][4] = 0.0;
-    M[2][2] = ms * (rp[0] * rp[0] + rp[1] * rp[1] + rp[2] * rp[2]) + Ixx;
-    M[2][3] = ms * (rp[0] * rt[0] + rp[2] * rt[2]) + IWq[0];
-    M[2][4] = ms * (rp[0] * Vr[0] + rp[1] * Vr[1]) + IWr[0];
-    M[3][3] = ms * (rt[0] * rt[0] + rt[2] * rt[2]) + Wq[1] * IWq[1] + Wq[2] * IWq[2];
-    M[3][4] = ms * (rt[0] * Vr[0]) + Wq[1] * IWr[1] + Wq[2] * IWr[2];
-    M[4][4] =
-        ms * (Vr[0] * Vr[0] + Vr[1] * Vr[1]) + Wr[0] * IWr[0] + Wr[1] * IWr[1] + Wr[2] * IWr[2];
     f[0] = Q[0] - ms * Arem[1];
     f[1] = Q[1] - ms * Arem[2];
     f[2] = Q[2] - ms * (rp[0] * Arem[0] + rp[1] * Arem[1] + rp[2] * Arem[2]) - Tin[0];
@@ -269,16 +311,9 @@ static int derivs9(const rr_model *m, const rr_model_cache *c, const double s[RR
      * acceleration (aux, auy) = (-r (v + r x_i), r (u0 - r y_i)); summed over the wheels,
      * sum mu auy = r (u0 sum mu - r sum mu y) and sum mu (x auy - y aux) = r (u0 sum mu x +
      * v sum mu y) (the r^2 x y terms cancel); the sums are model constants (rr_model_cache). */
-    M[0][0] += c->mu_sum;
-    M[0][4] += c->mu_x;
-    M[4][4] += c->mu_izz;
     f[0] -= r * (u0 * c->mu_sum - r * c->mu_y);
     f[4] -= r * (u0 * c->mu_x + v * c->mu_y);
-    for (int k = 1; k < 5; k++) /* symmetric: chol_solve reads the lower triangle */
-        for (int l = 0; l < k; l++)
-            M[k][l] = M[l][k];
-    if (ldl_solve5(M, f) != 0)
-        return RR_ENONFINITE;
+    ldl_subst5(&F, f);
     const double vd = f[0], wd = f[1], pd = f[2], qd = f[3], rd = f[4];
 
     /* unsprung vertical: mu zu'' = Fz - (spring force on the body) - mu g + J */
@@ -324,12 +359,32 @@ static int derivs9(const rr_model *m, const rr_model_cache *c, const double s[RR
     return RR_OK;
 }
 
+#if defined(__GNUC__) && defined(__x86_64__)
+#define RR_CLONES_ __attribute__((target_clones("avx2", "default")))
+#else
+#define RR_CLONES_
+#endif
+/* the two instances, each built for AVX2 where the CPU has it (IEEE double either way, no fma:
+ * the same bits) */
+RR_CLONES_ static int derivs9_free(const rr_model *m, const rr_model_cache *c,
+                                   const double s[RR_NSTATE], double swa, double ds[RR_NSTATE],
+                                   rr_outputs *out) {
+    return derivs9_body(m, c, s, swa, ds, out, 0);
+}
+RR_CLONES_ static int derivs9_frozen(const rr_model *m, const rr_model_cache *c,
+                                     const double s[RR_NSTATE], double swa, double ds[RR_NSTATE],
+                                     rr_outputs *out) {
+    return derivs9_body(m, c, s, swa, ds, out, 1);
+}
+
 int rr_derivs_cached(const rr_model *m, const rr_model_cache *c, const double s[RR_NSTATE],
                      double swa, double ds[RR_NSTATE], rr_outputs *out) {
     if (!rr_all_finite(s, RR_NSTATE) || !isfinite(swa))
         return RR_ENONFINITE;
-    return m->opts.kind == RR_MODEL_3DOF ? rr_segel_derivs(m, c, s, swa, ds, out)
-                                         : derivs9(m, c, s, swa, ds, out);
+    if (m->opts.kind == RR_MODEL_3DOF)
+        return rr_segel_derivs(m, c, s, swa, ds, out);
+    return m->opts.frozen_unsprung ? derivs9_frozen(m, c, s, swa, ds, out)
+                                   : derivs9_free(m, c, s, swa, ds, out);
 }
 
 int rr_derivs(const rr_model *m, double t, const double s[RR_NSTATE], double swa,
