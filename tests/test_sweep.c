@@ -1,9 +1,11 @@
 /* test_sweep.c - sweep files into case lists (rr_sweep_create): full factorial, ranges, zip,
  * explicit cases, Latin hypercube (counts, order, values, seed stability, one row per stratum),
- * the SplitMix64 known answers, bad files rejected with file:line and key, input hashes. */
+ * the SplitMix64 known answers, bad files rejected with file:line and key, input hashes, the
+ * input-file cache (rr_scene_files). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "rollreplay/rr_sweep.h"
 #include "rr_test.h"
@@ -222,6 +224,98 @@ static void test_hashes(void) {
     rr_sweep_destroy(sw);
 }
 
+/* rr_scene_files: a scene loaded through the cache hashes as one loaded without it; the cache
+ * keeps the bytes it read (a file changed on disk later does not move a cached load's hash, a new
+ * cache sees the change); a file that fails is not kept (the same error each time). */
+static void copy_file(const char *from, const char *to) {
+    FILE *a = fopen(from, "rb"), *b = fopen(to, "wb");
+    RR_CHECK(a && b);
+    char buf[4096];
+    size_t n;
+    while (a && b && (n = fread(buf, 1, sizeof buf, a)) > 0)
+        fwrite(buf, 1, n, b);
+    if (a)
+        fclose(a);
+    if (b)
+        fclose(b);
+}
+
+static void hash_of(rr_scene_files *fc, const char *scene, const char *ov, char hex[65], int *st) {
+    rr_scene *sc = calloc(1, sizeof *sc);
+    rr_diag d;
+    const char *ovs1[1] = {ov};
+    *st = fc ? rr_scene_load_cached(fc, scene, ovs1, ov ? 1 : 0, sc, &d)
+             : rr_scene_load(scene, ovs1, ov ? 1 : 0, sc, &d);
+    hex[0] = '\0';
+    if (*st == RR_OK) {
+        RR_CHECK(sc->files == fc);
+        RR_CHECK(rr_scene_input_hash(sc, NULL, hex, &d) == RR_OK);
+    }
+    rr_scene_free(sc);
+    free(sc);
+}
+
+static void test_files_cache(void) {
+    char dir[] = "/tmp/test_sweep_cache.XXXXXX";
+    RR_CHECK(mkdtemp(dir) != NULL);
+    char tir[256], veh[256], scene[256];
+    snprintf(tir, sizeof tir, "%s/t.tir", dir);
+    snprintf(veh, sizeof veh, "%s/v.yaml", dir);
+    snprintf(scene, sizeof scene, "%s/s.yaml", dir);
+    copy_file(rr_test_src("assets/tyres/PacejkaBook_Defaults.tir"), tir);
+    copy_file(rr_test_src("scenes/vehicles/paper_a1.yaml"), veh);
+    FILE *f = fopen(scene, "w");
+    RR_CHECK(f != NULL);
+    if (!f)
+        return;
+    fprintf(f, "vehicle:\n  file: v.yaml\n  ks_scale: 0.6\ntyre: t.tir\nspeed_kmh: 75\n"
+               "simulation:\n  duration_s: 1\n");
+    fclose(f);
+    rr_scene_files *fc = rr_scene_files_create();
+    RR_CHECK(fc != NULL);
+    char h_plain[65], h_c1[65], h_c2[65], h_ov[65], h_ovc[65];
+    int st;
+    hash_of(NULL, scene, NULL, h_plain, &st);
+    RR_CHECK(st == RR_OK);
+    hash_of(fc, scene, NULL, h_c1, &st);
+    RR_CHECK(st == RR_OK);
+    hash_of(fc, scene, NULL, h_c2, &st); /* from the cache: no file read, no .tir parse */
+    RR_CHECK(st == RR_OK);
+    RR_CHECK(!strcmp(h_plain, h_c1) && !strcmp(h_c1, h_c2));
+    hash_of(NULL, scene, "vehicle.hs=0.5", h_ov, &st);
+    hash_of(fc, scene, "vehicle.hs=0.5", h_ovc, &st);
+    RR_CHECK(!strcmp(h_ov, h_ovc) && strcmp(h_ov, h_plain) != 0);
+    /* the .tir changes on disk: the cache keeps what it read */
+    f = fopen(tir, "a");
+    RR_CHECK(f != NULL);
+    if (f) {
+        fprintf(f, "$ a comment appended\n");
+        fclose(f);
+    }
+    char h_new[65], h_cached[65], h_fresh[65];
+    hash_of(NULL, scene, NULL, h_new, &st);
+    RR_CHECK(st == RR_OK && strcmp(h_new, h_plain) != 0);
+    hash_of(fc, scene, NULL, h_cached, &st);
+    RR_CHECK(st == RR_OK && !strcmp(h_cached, h_plain));
+    rr_scene_files *fc2 = rr_scene_files_create();
+    hash_of(fc2, scene, NULL, h_fresh, &st);
+    RR_CHECK(st == RR_OK && !strcmp(h_fresh, h_new));
+    /* a missing .tir: an error every time, nothing kept */
+    char ov[300];
+    snprintf(ov, sizeof ov, "tyre.file=%s/missing.tir", dir);
+    hash_of(fc, scene, ov, h_c1, &st);
+    RR_CHECK(st == RR_ENOTFOUND);
+    hash_of(fc, scene, ov, h_c1, &st);
+    RR_CHECK(st == RR_ENOTFOUND);
+    rr_scene_files_destroy(fc);
+    rr_scene_files_destroy(fc2);
+    rr_scene_files_destroy(NULL);
+    unlink(tir);
+    unlink(veh);
+    unlink(scene);
+    rmdir(dir);
+}
+
 int main(void) {
     RR_RUN(test_splitmix64);
     RR_RUN(test_factorial);
@@ -230,5 +324,6 @@ int main(void) {
     RR_RUN(test_sample);
     RR_RUN(test_bad_files);
     RR_RUN(test_hashes);
+    RR_RUN(test_files_cache);
     return RR_TEST_RESULT();
 }

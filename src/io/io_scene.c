@@ -671,6 +671,100 @@ static int load_doc(ctx *c, const char *path, struct fy_document **out) {
     return st;
 }
 
+/* What flattening a file gave (cached per file and kind of source in rr_scene_files): its
+ * assignments, the speed keys it set and, for a scene, its import map. */
+typedef struct flat {
+    int n;
+    assign *a;
+    int kmh, mps;
+    rr_import_map import;
+} flat;
+
+static void free_scalar_copy(scalar *s) { free(s->text); }
+
+static void flat_free(void *p) {
+    flat *f = p;
+    if (!f)
+        return;
+    for (int i = 0; i < f->n; i++) {
+        free_scalar_copy(&f->a[i].v);
+        for (int j = 0; j < 4; j++)
+            free_scalar_copy(&f->a[i].items[j]);
+    }
+    free(f->a);
+    free(f);
+}
+
+static int copy_scalar(scalar *to, const scalar *from) {
+    *to = *from;
+    to->text = NULL;
+    if (from->text && !(to->text = strdup(from->text)))
+        return RR_ENOMEM;
+    return RR_OK;
+}
+
+/* n assignments from src appended to c (or into a flat's array), texts copied, file set */
+static int copy_assigns(assign *to, const assign *from, int n, const char *file) {
+    for (int i = 0; i < n; i++) {
+        to[i] = from[i];
+        to[i].v.text = NULL;
+        for (int j = 0; j < 4; j++)
+            to[i].items[j].text = NULL;
+        to[i].file = file;
+        if (copy_scalar(&to[i].v, &from[i].v) != RR_OK)
+            return RR_ENOMEM;
+        for (int j = 0; j < 4; j++)
+            if (copy_scalar(&to[i].items[j], &from[i].items[j]) != RR_OK)
+                return RR_ENOMEM;
+    }
+    return RR_OK;
+}
+
+/* Parses and flattens the YAML file at path (also the name in messages) at prefix; through the
+ * file cache, the second time a file is flattened its assignments are copied from the first
+ * (same text, so the same assignments, lines and flags): no YAML parse per case of a sweep. */
+static int flatten_file(ctx *c, const char *path, const char *prefix, size_t strip, int src) {
+    if (c->fc) {
+        const flat *f = io_files_flat(c->fc, path, src);
+        if (f) {
+            for (int i = 0; i < f->n; i++)
+                if (!new_assign(c))
+                    return RR_ENOMEM;
+            int st = copy_assigns(&c->a[c->n - f->n], f->a, f->n, path);
+            if (st != RR_OK)
+                return st;
+            c->speed_seen_kmh |= f->kmh;
+            c->speed_seen_mps |= f->mps;
+            if (src == SRC_SCENE)
+                c->sc->import = f->import;
+            return RR_OK;
+        }
+    }
+    struct fy_document *doc = NULL;
+    int n0 = c->n;
+    int st = load_doc(c, path, &doc);
+    if (st == RR_OK)
+        st = flatten(c, fy_document_root(doc), prefix, strip, path, src);
+    if (doc)
+        fy_document_destroy(doc);
+    if (st == RR_OK && c->fc) {
+        flat *f = calloc(1, sizeof *f);
+        int n = c->n - n0;
+        if (f && (f->a = calloc((size_t)(n > 0 ? n : 1), sizeof *f->a)) &&
+            copy_assigns(f->a, &c->a[n0], n, NULL) == RR_OK) {
+            f->n = n;
+            f->kmh = src == SRC_SCENE && c->speed_seen_kmh; /* the scene's, flattened first */
+            f->mps = src == SRC_SCENE && c->speed_seen_mps;
+            f->import = c->sc->import;
+            io_files_flat_keep(c->fc, path, src, f, flat_free);
+        } else if (f) {
+            f->n = n; /* frees what was copied */
+            flat_free(f);
+        }
+    }
+    return st;
+}
+
 /* one --set key=value */
 static int flatten_override(ctx *c, const char *ov) {
     const char *eq = strchr(ov, '=');
@@ -1391,11 +1485,8 @@ static int scene_load(rr_scene_files *fc, const char *path, const char *tyre_onl
     c->fc = fc;
     snprintf(sc->path, sizeof sc->path, "%s", path);
     scene_dir(path, c->dir, sizeof c->dir);
-    struct fy_document *scene_doc = NULL, *veh_doc = NULL;
-    int st = tyre_only ? RR_OK : load_doc(c, sc->path, &scene_doc);
     /* scene and overrides first: they say which vehicle file and maneuver type to start from */
-    if (st == RR_OK && scene_doc)
-        st = flatten(c, fy_document_root(scene_doc), "", 0, sc->path, SRC_SCENE);
+    int st = tyre_only ? RR_OK : flatten_file(c, sc->path, "", 0, SRC_SCENE);
     for (int i = 0; st == RR_OK && i < n_overrides; i++)
         st = flatten_override(c, overrides[i]);
     int n_scene = c->n;
@@ -1410,10 +1501,7 @@ static int scene_load(rr_scene_files *fc, const char *path, const char *tyre_onl
             st = apply(c, &c->a[iv]);
         if (st == RR_OK && sc->vehicle_path[0]) {
             snprintf(c->vehicle_file, sizeof c->vehicle_file, "%s", sc->vehicle_path);
-            st = load_doc(c, c->vehicle_file, &veh_doc);
-            if (st == RR_OK)
-                st = flatten(c, fy_document_root(veh_doc), "vehicle", strlen("vehicle."),
-                             c->vehicle_file, SRC_VEHICLE);
+            st = flatten_file(c, c->vehicle_file, "vehicle", strlen("vehicle."), SRC_VEHICLE);
         }
     }
     if (st == RR_OK) {
@@ -1436,10 +1524,6 @@ static int scene_load(rr_scene_files *fc, const char *path, const char *tyre_onl
         st = load_tyres(c);
     if (st == RR_OK)
         st = check_sim(c);
-    if (scene_doc)
-        fy_document_destroy(scene_doc);
-    if (veh_doc)
-        fy_document_destroy(veh_doc);
     free(c->text[0]);
     free(c->text[1]);
     free_assigns(c);

@@ -19,6 +19,8 @@ typedef struct fentry {
     size_t len;
     char sha[65]; /* "" until known */
     rr_tyre_params *tyre;
+    void *flat[3]; /* the scene loader's flattened assignments per source kind */
+    void (*flat_free[3])(void *);
     struct fentry *next;
 } fentry;
 
@@ -44,6 +46,9 @@ void rr_scene_files_destroy(rr_scene_files *fc) {
         free(e->path);
         free(e->text);
         free(e->tyre);
+        for (int k = 0; k < 3; k++)
+            if (e->flat[k])
+                e->flat_free[k](e->flat[k]);
         free(e);
     }
     pthread_mutex_destroy(&fc->lock);
@@ -135,6 +140,32 @@ int io_files_tir(rr_scene_files *fc, const char *path, rr_tyre_params *p, rr_dia
         memset(p, 0, sizeof *p);
     pthread_mutex_unlock(&fc->lock);
     return st;
+}
+
+const void *io_files_flat(rr_scene_files *fc, const char *path, int src) {
+    if (src < 0 || src > 2)
+        return NULL;
+    pthread_mutex_lock(&fc->lock);
+    const void *f = NULL;
+    for (fentry *e = fc->head; e && !f; e = e->next)
+        if (!strcmp(e->path, path))
+            f = e->flat[src];
+    pthread_mutex_unlock(&fc->lock);
+    return f;
+}
+
+void io_files_flat_keep(rr_scene_files *fc, const char *path, int src, void *blob,
+                        void (*free_fn)(void *)) {
+    pthread_mutex_lock(&fc->lock);
+    fentry *e = src >= 0 && src <= 2 ? entry(fc, path) : NULL;
+    if (e && !e->flat[src] && e->text) {
+        e->flat[src] = blob;
+        e->flat_free[src] = free_fn;
+        blob = NULL;
+    }
+    pthread_mutex_unlock(&fc->lock);
+    if (blob)
+        free_fn(blob);
 }
 
 int io_files_sha256(rr_scene_files *fc, const char *path, char hex[65], rr_diag *d) {
