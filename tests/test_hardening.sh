@@ -84,7 +84,15 @@ for v in 0x10x4 6.4x4abc 6.4x 1e999x4 6.4x4x2; do
 done
 check "figures --font 1e999" 2 "$RR" figures "$tmp/figrun" -o "$tmp/fd" --font 1e999
 expect_err "--font: expected a size from 3 to 72 pt"
+check "figures --max-pixels junk" 2 "$RR" figures "$tmp/figrun" -o "$tmp/fd" --max-pixels 12abc
+expect_err "^rollreplay: --max-pixels: expected a pixel count 1..67108864, got '12abc'"
 [ -e "$tmp/fd" ] && bad "a refused figures command wrote $tmp/fd"
+# a PNG figure's pixels (inches x dpi, each within its own range) are under the pixel budget,
+# checked before the surface is made: 19.9 x 19.9 in at 1000 dpi took 1.56 GB and 30 s
+check "figures: a PNG over the pixel budget" 2 "$RR" figures "$tmp/figrun" -o "$tmp/fb" -c phi -f png \
+    --dpi 1000 --size 19.9x19.9
+expect_err "fb/phi.png: a frame of 19900x19900 is 396010000 pixels, more than the budget of 16777216 pixels per frame \(--max-pixels N raises it\)"
+[ -e "$tmp/fb/phi.png" ] && bad "the refused figure was written"
 for v in 0:99999999999999999999 1:0 0:5x -1:3 0:; do
     check "render --frames '$v'" 2 "$RR" render "$tmp/two.csv" -o "$tmp/fr" --frames "$v"
     expect_err "^rollreplay: --frames: expected A:B"

@@ -137,6 +137,8 @@ typedef struct rr_plot_figure {
     char caption[1536];         /* word-wrapped below the panels, "" = none */
     double width_in, height_in; /* figure size, inches */
     double dpi;                 /* raster resolution (PNG); vector output is resolution-free */
+    long long max_pixels;       /* PNG: width x height at dpi at most this, checked before the
+                                 * surface is made (rr_budget.h; 0: RR_BUDGET_PIXELS) */
     double font_pt;             /* base font size, points */
     char font_family[64];       /* fontconfig family, "" = DejaVu Sans */
     int legend_pos;             /* rr_plot_legend_pos for every panel that has a legend */
@@ -343,6 +345,7 @@ typedef struct rr_plot_set {
     char notes[4096]; /* markdown added to the report under "Notes", "" = none */
     unsigned formats; /* bit (1 << rr_plot_format) */
     double width_in, height_in, dpi, font_pt;
+    long long max_pixels; /* each PNG figure's pixel budget (--max-pixels; 0: RR_BUDGET_PIXELS) */
     char font_family[64]; /* "" = DejaVu Sans */
     int legend_pos;       /* rr_plot_legend_pos */
     /* 1: the title / the caption (with the maximum-error summary) is not drawn; it goes to

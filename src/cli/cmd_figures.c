@@ -50,8 +50,10 @@ static void figures_usage(FILE *f) {
            "      --grid, --no-grid\n"
            "      --simulate        first simulate every run given as a scene (overwriting\n"
            "                        out/<scene name>/), so one command makes the whole set\n"
-           "  -q, --quiet           no summary line\n"
-           "exit status: 0 success, 2 error\n");
+           "  -q, --quiet           no summary line\n");
+    rr_cli_budget_usage(f, RR_CLI_BUDGET_PIXELS);
+    fprintf(f, "                      (of a PNG figure: its size in inches x dpi)\n"
+               "exit status: 0 success, 2 error\n");
 }
 
 /* a directory holding results.csv and sweep.json is a sweep (rollreplay sweep) */
@@ -181,9 +183,19 @@ int cmd_figures(int argc, char **argv) {
         fprintf(stderr, "rollreplay: figures: out of memory\n");
         goto out;
     }
+    rr_budget budget;
+    rr_budget_default(&budget);
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
+        int bo = rr_cli_budget_option(argc, argv, &i, RR_CLI_BUDGET_PIXELS, &budget);
+        if (bo >= 0) {
+            if (bo) {
+                status = bo;
+                goto out;
+            }
+            continue;
+        }
 #define NEEDV()                                                                                    \
     do {                                                                                           \
         if (!v) {                                                                                  \
@@ -440,6 +452,7 @@ int cmd_figures(int argc, char **argv) {
     }
     if (isfinite(dpi))
         s->dpi = dpi;
+    s->max_pixels = budget.max_pixels;
     if (isfinite(w_in)) {
         s->width_in = w_in;
         s->height_in = h_in;

@@ -26,9 +26,9 @@ static const rr_limit limits[RR_LIMIT_COUNT] = {
                          1, 2000000000L, "a whole number 1..2000000000"},
     [RR_LIMIT_PIXELS] = {"--max-pixels", "N", "refuse frames of more than N pixels", "16777216",
                          "pixels of one frame", "16777216 (4096 x 4096)",
-                         "render, run, grid, compare",
+                         "render, run, grid, compare, figures",
                          "before the renderer starts; compare: from each PNG's header, before it "
-                         "is decoded",
+                         "is decoded; figures: each PNG figure (inches x dpi), before it is drawn",
                          1, 8192L * 8192L, "a pixel count 1..67108864"},
     [RR_LIMIT_ROWS] = {"--max-rows", "N", "refuse a trajectory of more than N rows", "10000000",
                        "data rows of a trajectory read", "10000000", "render",

@@ -15,6 +15,7 @@
 #include <cairo.h>
 #include <fontconfig/fontconfig.h>
 
+#include "rollreplay/rr_budget.h"
 #include "rollreplay/rr_io.h"
 #include "rollreplay/rr_plot.h"
 
@@ -1631,6 +1632,21 @@ static int raster_size(const rr_plot_figure *f, const rr_plot_layout *L, int *w,
     return (*w > 0 && *h > 0 && (double)*w * *h < 4e8) ? RR_OK : RR_EINVAL;
 }
 
+/* the pixel budget of a PNG figure, before its surface is made */
+static int raster_budget(const rr_plot_figure *f, const rr_plot_layout *L, const char *path,
+                         rr_diag *d) {
+    long long w = (long long)floor(L->width_pt / 72.0 * f->dpi + 0.5);
+    long long h = (long long)floor(L->height_pt / 72.0 * f->dpi + 0.5);
+    rr_budget b;
+    rr_budget_default(&b);
+    if (f->max_pixels > 0)
+        b.max_pixels = f->max_pixels;
+    int rc = rr_budget_check_pixels(&b, w, h, d);
+    if (rc != RR_OK && d && path)
+        snprintf(d->file, sizeof d->file, "%s", path);
+    return rc;
+}
+
 static cairo_surface_t *make_raster(const rr_plot_figure *f, const rr_plot_layout *L) {
     int w, h;
     if (raster_size(f, L, &w, &h) != RR_OK)
@@ -1799,6 +1815,8 @@ int rr_plot_write(const rr_plot_figure *f, rr_plot_format fmt, const char *path,
         rr_diag_set(d, path, 0, "format", "png, svg or pdf", NULL, NULL);
         return RR_EINVAL;
     }
+    if (fmt == RR_PLOT_PNG && (rc = raster_budget(f, &L, path, d)) != RR_OK)
+        return rc;
     write_job j = {f, &L, fmt};
     return rr_write_atomic(path, write_cb, &j, d);
 }
@@ -1807,6 +1825,8 @@ int rr_plot_render_image(const rr_plot_figure *f, rr_image *img, rr_diag *d) {
     rr_plot_layout L;
     int rc = rr_plot_layout_compute(f, &L, d);
     if (rc != RR_OK)
+        return rc;
+    if ((rc = raster_budget(f, &L, NULL, d)) != RR_OK)
         return rc;
     cairo_surface_t *s = make_raster(f, &L);
     if (!s)

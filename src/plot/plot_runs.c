@@ -653,6 +653,7 @@ int rr_plot_fig_build(const rr_plot_set *s, int k, rr_plot_figure *f, double *sc
         f->width_in = s->preset_width_in;
     }
     f->dpi = s->dpi;
+    f->max_pixels = s->max_pixels;
     f->font_pt = s->font_pt;
     snprintf(f->font_family, sizeof f->font_family, "%s", s->font_family);
     f->legend_pos = s->legend_pos;

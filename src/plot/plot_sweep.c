@@ -279,6 +279,7 @@ static void style_figure(const rr_plot_set *style, rr_plot_figure *f) {
     f->width_in = style->width_in;
     f->height_in = style->height_in;
     f->dpi = style->dpi;
+    f->max_pixels = style->max_pixels;
     f->font_pt = style->font_pt;
     snprintf(f->font_family, sizeof f->font_family, "%s", style->font_family);
     f->legend_pos = style->legend_pos;
