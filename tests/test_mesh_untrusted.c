@@ -4,10 +4,9 @@
  * wheel mesh and a scene's render.body_mesh; invalid/OutOfMemory.off (12 GB without a limit)
  * exits 2 naming the address-space limit with the command's peak memory bounded; a FIFO as a mesh
  * (an import that blocks) is stopped at the wall-clock limit; a file whose import takes CPU
- * seconds runs into --mesh-cpu (SIGXCPU). Copies of the small files are in
- * tests/data/mesh/untrusted (BSD-3, see its README); collada.ogex and the CPU-heavy
- * SuzanneSubdiv_252.blend come from Debian's assimp-testmodels when installed (else those checks
- * are skipped and say so).
+ * seconds (an OBJ written here: one face of 32767 vertices) runs into --mesh-cpu (SIGXCPU).
+ * Copies of the small files are in tests/data/mesh/untrusted (BSD-3, see its README); collada.ogex
+ * comes from Debian's assimp-testmodels when installed (else that check is skipped and says so).
  *
  * "test_mesh_untrusted sweep DIR" (ctest test_mesh_sweep, label slow): every file under DIR
  * (assimp-testmodels) through rr_mesh_load as a body and as a wheel: each must load or be a clean
@@ -17,6 +16,7 @@
 #define _GNU_SOURCE
 #include <dirent.h>
 #include <errno.h>
+#include <math.h>
 #include <fcntl.h>
 #include <signal.h>
 #include <stdio.h>
@@ -176,15 +176,30 @@ static void test_wall_limit(void) {
     unlink(fifo);
 }
 
+/* A CPU-bound import from a 0.9 MB file written here: one OBJ face of 32767 vertices (assimp's
+ * limit) on a wavy loop, which assimp's triangulation takes ~7.5 CPU s over (measured on the
+ * 2-core EPYC VM; O(n^2) ear clipping). SuzanneSubdiv_252.blend, used before, imports in under
+ * 1 CPU s on a fast machine and then rendered (exit 0): the limit was not tested there. */
 static void test_cpu_limit(void) {
-    const char *p = PKG_MODELS "/BLEND/SuzanneSubdiv_252.blend";
-    if (!exists(p)) {
-        fprintf(stderr, "  skipped: CPU limit (assimp-testmodels not installed)\n");
+    char obj[700];
+    snprintf(obj, sizeof obj, "%s/one_face_32767.obj", dir);
+    FILE *f = fopen(obj, "w");
+    RR_CHECK(f != NULL);
+    if (!f)
         return;
+    const int n = 32767;
+    for (int i = 0; i < n; i++) {
+        double a = 2.0 * M_PI * i / n, r = 1.0 + 0.3 * cos(7.0 * a);
+        fprintf(f, "v %.6f %.6f 0\n", r * cos(a), r * sin(a));
     }
+    fputs("f", f);
+    for (int i = 1; i <= n; i++)
+        fprintf(f, " %d", i);
+    fputs("\n", f);
+    RR_CHECK(fclose(f) == 0);
     run_result r;
-    render_with(&r, "--body-mesh", p, "--mesh-cpu", "1");
-    expect_refused("SuzanneSubdiv_252.blend, 1 CPU s", &r, "SuzanneSubdiv_252.blend",
+    render_with(&r, "--body-mesh", obj, "--mesh-cpu", "1");
+    expect_refused("one OBJ face of 32767 vertices, 1 CPU s", &r, "one_face_32767.obj",
                    "CPU time limit", 1L << 20);
     RR_CHECK(strstr(r.err, "SIGXCPU") != NULL || strstr(r.err, "SIGKILL") != NULL);
 }
