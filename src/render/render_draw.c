@@ -2,18 +2,20 @@
  * resolve and readback. Draws only from rr_frame (STYLE 2.2); the context is render_ctx_*.c.
  *
  * Per frame: (1) shadow pass into a depth texture whose orthographic frustum is fitted to the
- * vehicle (the ground only receives); (2) main view into a multisampled RGBA8 framebuffer that
- * holds sRGB-encoded values (the shaders encode), front to back: body, four wheels (lifted ones
- * tinted), path so far, the road (the patch the shadow map covers, then the rest without shadow
- * lookups), sky; (3) the inset view into a corner of the same framebuffer; (4) blit-resolve to a
- * single-sample framebuffer, glReadPixels as RGBA (bottom row first) and flip into the caller's
- * image (top row first).
+ * vehicle (the ground only receives); (2) main view into an RGBA8 framebuffer that holds
+ * sRGB-encoded values (the shaders encode), front to back: body, four wheels (lifted ones
+ * tinted), the road (the patch under the vehicle's shadow, marked in the stencil buffer, then
+ * the rest without shadow lookups), the path so far blended onto it, sky (only in the rows above
+ * the road); (3) the inset view into a corner of the same framebuffer. With msaa, (2) and (3)
+ * are drawn single-sampled without the vehicle, then the vehicle's rectangles multisampled and
+ * blit-resolved into them ("multisampling by rectangle" below); (4) glReadPixels as RGBA
+ * (bottom row first) and flip into the caller's image (top row first).
  *
  * Speed on llvmpipe (bench/bench_render.c, docs/rendering.md): the cost is in the rasteriser
  * threads, per shaded 4x4 block and per sample, not in vertex work. So: closed meshes wound
  * outward are drawn with back faces culled (checked at load; others two-sided), no sRGB
- * framebuffer (it encodes every sample), fragment shaders without pow/exp, and no shadow-map
- * lookups on the road outside the map.
+ * framebuffer (it encodes every sample), fragment shaders without pow/exp, no shadow-map
+ * lookups on the road outside the vehicle's shadow, multisampling only around the vehicle.
  */
 #include <math.h>
 #include <stdio.h>
@@ -29,6 +31,7 @@
 
 #define SUN_AZIMUTH_DEG 215.0 /* direction the sun is in, from +x toward +y */
 #define SUN_ELEVATION_DEG 58.0
+#define GROUND_HALF 400.0 /* the road's quad: half its side, m */
 
 typedef struct gpu_mesh {
     GLuint vao, vbo, ebo;
@@ -71,6 +74,7 @@ struct rr_renderer {
 };
 
 static void choose_view_box(rr_renderer *r, const rr_frame *f);
+static int rect_clip(const int a[4], const int b[4], int out[4]);
 
 void rr_render_opts_default(rr_render_opts *o) {
     memset(o, 0, sizeof *o);
@@ -258,7 +262,7 @@ static void free_mesh(gpu_mesh *g) {
 /* ground: one large quad about the origin, moved under the camera's target every view
  * (uOrigin; the pattern is in world xy) */
 static void make_ground(gpu_mesh *g) {
-    static const float half = 400.0f;
+    static const float half = (float)GROUND_HALF;
     const float q[12] = {-half, -half, 0.0f, half, -half, 0.0f,
                          -half, half,  0.0f, half, half,  0.0f};
     glGenVertexArrays(1, &g->vao);
@@ -357,8 +361,8 @@ static int make_targets(rr_renderer *r, rr_diag *d) {
         /* depth here too with msaa: the frame outside the vehicle's rectangles is drawn here */
         glGenRenderbuffers(1, &r->rb_depth);
         glBindRenderbuffer(GL_RENDERBUFFER, r->rb_depth);
-        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, w, h);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
                                   r->rb_depth);
     }
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
@@ -379,8 +383,8 @@ static int make_targets(rr_renderer *r, rr_diag *d) {
                                   r->rb_ms_color);
         glGenRenderbuffers(1, &r->rb_ms_depth);
         glBindRenderbuffer(GL_RENDERBUFFER, r->rb_ms_depth);
-        glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, GL_DEPTH_COMPONENT24, w, h);
-        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+        glRenderbufferStorageMultisample(GL_RENDERBUFFER, s, GL_DEPTH24_STENCIL8, w, h);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
                                   r->rb_ms_depth);
         if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
             rr_diag_set(d, NULL, 0, "msaa", "a complete multisampled framebuffer", NULL,
@@ -671,12 +675,42 @@ static void fit_light(rr_renderer *r, const rr_frame *f) {
     rr_mat4_look_at(v, eye, c, up);
     rr_mat4_ortho(pr, -rad, rad, -rad, rad, dist - rad - 1.0, dist + rad + 1.0);
     rr_mat4_mul(r->light_vp, pr, v);
-    /* the frustum's square cross-section (light axes s, u: rows of the view matrix) cast along
+    /* the rectangle in the light's axes (s, u: rows of the view matrix) that holds what casts
+     * a shadow (the boxes of the body and the wheels: what the shadow pass draws), cast along
      * the sun onto the road: outside it the shadow map says "lit", so the road there needs no
-     * lookups. A strip order quad, 2 % larger than the exact footprint. */
+     * lookups. 5 cm more each way (8 texels of the 2x2 filter at 1024), never beyond the
+     * frustum's square cross-section (2 % more). A strip order quad. */
     const double s[3] = {v[0], v[4], v[8]}, u[3] = {v[1], v[5], v[9]}, k = 1.02 * rad;
+    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    for (int b = 0; b < 1 + 4 * (r->o.wheels != 0); b++) {
+        double m[16];
+        if (b)
+            wheel_model(f, b - 1, m);
+        else
+            memcpy(m, f->body, sizeof m);
+        const double *blo = b ? r->wheel_lo : r->body_lo, *bhi = b ? r->wheel_hi : r->body_hi;
+        for (int cn = 0; cn < 8; cn++) {
+            double x[3] = {cn & 1 ? bhi[0] : blo[0], cn & 2 ? bhi[1] : blo[1],
+                           cn & 4 ? bhi[2] : blo[2]},
+                   wpt[3];
+            rr_mat4_apply(m, x, wpt);
+            double ds = 0.0, du = 0.0;
+            for (int i = 0; i < 3; i++) {
+                ds += s[i] * (wpt[i] - c[i]);
+                du += u[i] * (wpt[i] - c[i]);
+            }
+            lo[0] = fmin(lo[0], ds);
+            hi[0] = fmax(hi[0], ds);
+            lo[1] = fmin(lo[1], du);
+            hi[1] = fmax(hi[1], du);
+        }
+    }
+    for (int i = 0; i < 2; i++) {
+        lo[i] = isfinite(lo[i]) ? fmax(lo[i] - 0.05, -k) : -k;
+        hi[i] = isfinite(hi[i]) ? fmin(hi[i] + 0.05, k) : k;
+    }
     for (int q = 0; q < 4; q++) {
-        double a = (q & 1) ? k : -k, b = (q & 2) ? k : -k, pt[3];
+        double a = (q & 1) ? hi[0] : lo[0], b = (q & 2) ? hi[1] : lo[1], pt[3];
         for (int i = 0; i < 3; i++)
             pt[i] = c[i] + a * s[i] + b * u[i];
         double t = pt[2] / r->sun_dir[2];
@@ -816,10 +850,70 @@ static void draw_path(rr_renderer *r, const rr_frame *f, const rr_camera *cam, c
     glDepthMask(GL_TRUE);
 }
 
-/* one view (main or inset) into the bound framebuffer's current viewport (vh pixels high);
- * vehicle = 0 leaves out the vehicle and the ghost (their rectangles are drawn multisampled) */
+/* The rows of viewport vw (GL origin) from which up the sky can show: those the road's quad
+ * (origin o, drawn with vp) leaves uncovered lie at or above the returned row. The quad is
+ * clipped at the near plane and projected; being convex, its upper boundary is a concave
+ * function of x and its lower one convex, so the viewport's two edge columns decide: if the
+ * road covers the bottom row at both, the sky starts above the lower of the two tops. vw[1]
+ * when in doubt, vw[1] + vw[3] when the road covers everything. */
+static int sky_first_row(const double vp[16], const double o[2], const int vw[4]) {
+    const double half = GROUND_HALF;
+    double in[4][4], out[8][4];
+    for (int q = 0; q < 4; q++) {
+        static const int ord[4] = {0, 1, 3, 2}; /* the strip's corners in polygon order */
+        int c = ord[q];
+        double x = o[0] + ((c & 1) ? half : -half), y = o[1] + ((c & 2) ? half : -half);
+        for (int i = 0; i < 4; i++)
+            in[q][i] = vp[i] * x + vp[4 + i] * y + vp[12 + i];
+    }
+    int n = 0;
+    for (int q = 0; q < 4; q++) { /* keep z >= -w */
+        const double *a = in[q], *b = in[(q + 1) % 4];
+        double da = a[2] + a[3], db = b[2] + b[3];
+        if (da >= 0.0)
+            memcpy(out[n++], a, sizeof in[0]);
+        if ((da >= 0.0) != (db >= 0.0)) {
+            double t = da / (da - db);
+            for (int i = 0; i < 4; i++)
+                out[n][i] = a[i] + t * (b[i] - a[i]);
+            n++;
+        }
+    }
+    if (n < 3)
+        return vw[1];
+    double sx[8], sy[8];
+    for (int k = 0; k < n; k++) {
+        if (!(out[k][3] > 1e-9))
+            return vw[1];
+        sx[k] = vw[0] + (0.5 * out[k][0] / out[k][3] + 0.5) * vw[2];
+        sy[k] = vw[1] + (0.5 * out[k][1] / out[k][3] + 0.5) * vw[3];
+    }
+    double first = INFINITY;
+    for (int e = 0; e < 2; e++) {
+        double X = e ? vw[0] + vw[2] - 0.5 : vw[0] + 0.5, y0 = INFINITY, y1 = -INFINITY;
+        for (int k = 0; k < n; k++) {
+            int j = (k + 1) % n;
+            double xa = sx[k], xb = sx[j];
+            if ((xa <= X && X <= xb) || (xb <= X && X <= xa)) {
+                double t = xb != xa ? (X - xa) / (xb - xa) : 0.0, y = sy[k] + t * (sy[j] - sy[k]);
+                y0 = fmin(y0, xb != xa ? y : fmin(sy[k], sy[j]));
+                y1 = fmax(y1, xb != xa ? y : fmax(sy[k], sy[j]));
+            }
+        }
+        if (!(y1 >= y0) || y0 > vw[1] + 0.5)
+            return vw[1];
+        first = fmin(first, y1);
+    }
+    double row = floor(first) - 2.0;
+    return row < vw[1] ? vw[1] : (row > vw[1] + vw[3] ? vw[1] + vw[3] : (int)row);
+}
+
+/* one view (main or inset) into viewport vw (GL origin, the one set), with scissor sc in
+ * force (NULL: none); vehicle = 0 leaves out the vehicle and the ghost (their rectangles are
+ * drawn multisampled) */
 static void draw_view(rr_renderer *r, const rr_frame *f, const rr_camera *cam, double aspect,
-                      const double adj[16], double vp_out[16], int vh, int vehicle) {
+                      const double adj[16], const int vw[4], const int *sc, int vehicle) {
+    const int vh = vw[3];
     double v[16], p0[16], p[16], vp[16];
     rr_mat4_look_at(v, cam->eye, cam->target, cam->up);
     rr_mat4_perspective(p0, cam->fovy, aspect, 0.25, 800.0);
@@ -828,8 +922,6 @@ static void draw_view(rr_renderer *r, const rr_frame *f, const rr_camera *cam, d
     else
         memcpy(p, p0, sizeof p);
     rr_mat4_mul(vp, p, v);
-    if (vp_out)
-        memcpy(vp_out, vp, sizeof vp);
 
     /* front to back, so that early depth tests skip hidden fragments (with MSAA every shaded
      * fragment is costly on llvmpipe): vehicle, ground, the path blended onto it, then the sky
@@ -861,22 +953,26 @@ static void draw_view(rr_renderer *r, const rr_frame *f, const rr_camera *cam, d
             draw_mesh_culled(&r->wheel, m);
         }
     }
-    /* the road: first the patch the shadow map covers, then the grid centred under the camera's
-     * target, pushed a little further back so that early depth tests drop its fragments under
-     * the patch (the two shade alike where they meet) */
+    /* the road: first the patch the shadow map covers, marked in the stencil buffer, then the
+     * grid centred under the camera's target where the patch is not (a polygon offset alone let
+     * the two fight in rows of pixels: the clipped 800 m quad interpolates depth differently)
+     * (the two shade alike where they meet) */
     {
         glEnable(GL_POLYGON_OFFSET_FILL);
+        glEnable(GL_STENCIL_TEST);
         if (r->o.shadows) {
             const prog_loc *lp = &r->loc[RR_PROG_GROUND_SHADOW];
             glUseProgram(r->prog[RR_PROG_GROUND_SHADOW]);
             common_uniforms(r, lp, vp, cam->eye);
             glUniform3f(lp->origin, 0.0f, 0.0f, 0.0f);
             glBindVertexArray(r->patch.vao);
-            glBindBuffer(GL_ARRAY_BUFFER, r->patch.vbo);
-            glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof r->patch_q, r->patch_q);
+            glStencilFunc(GL_ALWAYS, 1, 0xff);
+            glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
             glPolygonOffset(1.0f, 4.0f);
             glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
         }
+        glStencilFunc(GL_EQUAL, 0, 0xff);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
         const prog_loc *lg = &r->loc[RR_PROG_GROUND];
         glUseProgram(r->prog[RR_PROG_GROUND]);
         common_uniforms(r, lg, vp, cam->eye);
@@ -884,6 +980,7 @@ static void draw_view(rr_renderer *r, const rr_frame *f, const rr_camera *cam, d
         glPolygonOffset(1.0f, 16.0f);
         glBindVertexArray(r->ground.vao);
         glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+        glDisable(GL_STENCIL_TEST);
         glDisable(GL_POLYGON_OFFSET_FILL);
     }
     draw_path(r, f, cam, vp, vh, adj ? adj[0] : 1.0);
@@ -926,7 +1023,18 @@ static void draw_view(rr_renderer *r, const rr_frame *f, const rr_camera *cam, d
         glDepthFunc(GL_LEQUAL); /* at the far plane: only where nothing else was drawn */
         glDepthMask(GL_FALSE);
         glBindVertexArray(r->sky_vao);
-        glDrawArrays(GL_TRIANGLES, 0, 3);
+        /* only the rows above the road: llvmpipe would depth-test every block of the view */
+        const double o[2] = {cam->target[0], cam->target[1]};
+        int y0 = sky_first_row(vp, o, vw), q[4] = {vw[0], y0, vw[2], vw[1] + vw[3] - y0};
+        if (q[3] > 0 && (!sc || rect_clip(q, sc, q))) {
+            glEnable(GL_SCISSOR_TEST);
+            glScissor(q[0], q[1], q[2], q[3]);
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+            if (sc)
+                glScissor(sc[0], sc[1], sc[2], sc[3]);
+            else
+                glDisable(GL_SCISSOR_TEST);
+        }
         glDepthMask(GL_TRUE);
         glDepthFunc(GL_LESS);
     }
@@ -1208,7 +1316,7 @@ static void punch_holes(int (*holes)[4], int nholes, const int *within, const in
  * origin), less the holes; vmain, vinset: draw the vehicle in that view */
 static void draw_frame(rr_renderer *r, const rr_frame *f, const frame_views *fv, const int *clip,
                        int (*holes)[4], int nholes, int vmain, int vinset) {
-    const int w = r->o.width, h = r->o.height;
+    const int w = r->o.width, h = r->o.height, frame[4] = {0, 0, w, h};
     glViewport(0, 0, w, h);
     if (clip) {
         glEnable(GL_SCISSOR_TEST);
@@ -1218,11 +1326,11 @@ static void draw_frame(rr_renderer *r, const rr_frame *f, const frame_views *fv,
     }
     glClearColor(srgb_encode(fog_color[0]), srgb_encode(fog_color[1]), srgb_encode(fog_color[2]),
                  1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     punch_holes(holes, nholes, clip, clip);
     /* a rectangle inside the inset is all inset */
     if (!(clip && fv->inset && rect_inside(clip, fv->iborder)))
-        draw_view(r, f, &fv->cam, (double)w / (double)h, fv->adj, NULL, h, vmain);
+        draw_view(r, f, &fv->cam, (double)w / (double)h, fv->adj, frame, clip, vmain);
     if (fv->inset) {
         int c[4], ib[4];
         memcpy(c, fv->iborder, sizeof c);
@@ -1231,14 +1339,14 @@ static void draw_frame(rr_renderer *r, const rr_frame *f, const frame_views *fv,
             glScissor(c[0], c[1], c[2], c[3]);
             float grey = srgb_encode(0.92f);
             glClearColor(grey, grey, grey, 1.0f);
-            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
             memcpy(ib, fv->ibox, sizeof ib);
             if (!clip || rect_clip(fv->ibox, clip, ib)) {
                 glScissor(ib[0], ib[1], ib[2], ib[3]);
                 glViewport(fv->ibox[0], fv->ibox[1], fv->ibox[2], fv->ibox[3]);
                 punch_holes(holes, nholes, ib, ib);
-                draw_view(r, f, &fv->icam, (double)r->inset_w / (double)r->inset_h, NULL, NULL,
-                          r->inset_h, vinset);
+                draw_view(r, f, &fv->icam, (double)r->inset_w / (double)r->inset_h, NULL, fv->ibox,
+                          ib, vinset);
             }
         }
     }
@@ -1256,6 +1364,10 @@ int rr_render_frame(rr_renderer *r, const rr_frame *f, rr_image *img, rr_render_
     double t0 = tm ? rr_clock_ms() : 0.0, t1 = 0.0, t2 = 0.0;
     fit_light(r, f);
     if (r->o.shadows) {
+        /* before anything is drawn: llvmpipe waits for queued drawing that uses a buffer
+         * before changing it */
+        glBindBuffer(GL_ARRAY_BUFFER, r->patch.vbo);
+        glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof r->patch_q, r->patch_q);
         shadow_pass(r, f);
         if (tm) {
             glFinish();

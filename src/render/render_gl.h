@@ -74,6 +74,8 @@
     X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, RenderbufferStorageMultisample)                     \
     X(PFNGLSCISSORPROC, Scissor)                                                                   \
     X(PFNGLSHADERSOURCEPROC, ShaderSource)                                                         \
+    X(PFNGLSTENCILFUNCPROC, StencilFunc)                                                           \
+    X(PFNGLSTENCILOPPROC, StencilOp)                                                               \
     X(PFNGLTEXIMAGE2DPROC, TexImage2D)                                                             \
     X(PFNGLTEXPARAMETERIPROC, TexParameteri)                                                       \
     X(PFNGLUNIFORM1FPROC, Uniform1f)                                                               \
@@ -156,6 +158,8 @@ extern _Thread_local const rr_gl_api *rr_gl_cur;
 #define glRenderbufferStorageMultisample (rr_gl_cur->RenderbufferStorageMultisample)
 #define glScissor (rr_gl_cur->Scissor)
 #define glShaderSource (rr_gl_cur->ShaderSource)
+#define glStencilFunc (rr_gl_cur->StencilFunc)
+#define glStencilOp (rr_gl_cur->StencilOp)
 #define glTexImage2D (rr_gl_cur->TexImage2D)
 #define glTexParameteri (rr_gl_cur->TexParameteri)
 #define glUniform1f (rr_gl_cur->Uniform1f)
