@@ -13,7 +13,7 @@
 #include "sim_internal.h"
 
 int rr_rk4_step_k1(const rr_model *m, const rr_model_cache *c, const rr_steer *sr, rr_state *st,
-                   double h, const double k1[RR_NSTATE]) {
+                   double h, const double k1[RR_NSTATE], double *swa_end) {
     double k2[RR_NSTATE], k3[RR_NSTATE], k4[RR_NSTATE], y[RR_NSTATE];
     const double t = st->t;
     int rc;
@@ -28,7 +28,8 @@ int rr_rk4_step_k1(const rr_model *m, const rr_model_cache *c, const rr_steer *s
         return rc;
     for (int i = 0; i < RR_NSTATE; i++)
         y[i] = st->s[i] + h * k3[i];
-    if ((rc = rr_derivs_cached(m, c, y, rr_steer_eval(sr, t + h), k4, NULL)))
+    const double swa_h = rr_steer_eval(sr, t + h);
+    if ((rc = rr_derivs_cached(m, c, y, swa_h, k4, NULL)))
         return rc;
     double z = 0.0; /* stays 0 while every y[i] is finite (inf * 0 and NaN * 0 are NaN) */
     for (int i = 0; i < RR_NSTATE; i++) {
@@ -39,6 +40,8 @@ int rr_rk4_step_k1(const rr_model *m, const rr_model_cache *c, const rr_steer *s
         return RR_ENONFINITE;
     memcpy(st->s, y, sizeof y);
     st->t = t + h;
+    if (swa_end)
+        *swa_end = swa_h;
     return RR_OK;
 }
 
@@ -51,7 +54,7 @@ int rr_step_rk4(const rr_model *m, const rr_maneuver *man, rr_state *st, double 
     int rc = rr_derivs_cached(m, &c, st->s, rr_steer_eval(&sr, st->t), k1, NULL);
     if (rc)
         return rc;
-    return rr_rk4_step_k1(m, &c, &sr, st, h, k1);
+    return rr_rk4_step_k1(m, &c, &sr, st, h, k1, NULL);
 }
 
 /* Dormand & Prince (1980) RK5(4)7M coefficients. */

@@ -44,6 +44,11 @@ static inline double rr_slip_angle(const rr_model *m, double v, double r, double
     return (v + r * xi) / m->u0 - delta; /* eqs. 26-27 */
 }
 
+/* rr_tyre_eval_axles_prep's four-lane path with the forces written to fy[4] and mz[4] (the same
+ * bits): 1, or 0 with nothing written where that path does not apply (sim_tyre_mf.c). */
+int rr_tyre_eval_axles_fy_mz(const rr_tyre_axles_prep *a, const double alpha[2],
+                             const double gamma[2], const double fz[4], double vx, double fy[4],
+                             double mz[4]);
 /* Tyre lateral forces and aligning moments of the four wheels from loads fz (>= 0). Inline, like
  * rr_link_couple: both run at every derivative. An axle whose two wheels see the same
  * alpha and gamma (always with the paper's slip formula) is evaluated as a pair: same results,
@@ -54,6 +59,11 @@ static inline void rr_tyre_forces4(const rr_model *m, const rr_model_cache *c,
     if (alpha[0] == alpha[1] && gamma[0] == gamma[1] && alpha[2] == alpha[3] &&
         gamma[2] == gamma[3]) { /* both axles as pairs, evaluated side by side */
         const double al[2] = {alpha[0], alpha[2]}, ga[2] = {gamma[0], gamma[2]};
+        if (rr_tyre_eval_axles_fy_mz(&c->axles, al, ga, fz, m->u0, fy, mz)) {
+            if (!m->opts.aligning_moment)
+                mz[0] = mz[1] = mz[2] = mz[3] = 0.0;
+            return;
+        }
         rr_tyre_force f[4];
         rr_tyre_eval_axles_prep(&c->axles, al, ga, fz, m->u0, f);
         for (int i = 0; i < 4; i++) {
@@ -162,9 +172,10 @@ static inline int rr_all_finite(const double *x, int n) {
 int rr_segel_derivs(const rr_model *m, const rr_model_cache *c, const double s[RR_NSTATE],
                     double swa, double ds[RR_NSTATE], rr_outputs *out);
 
-/* RK4 step of size h from st, with k1 = f(t, s) already evaluated. All or nothing. */
+/* RK4 step of size h from st, with k1 = f(t, s) already evaluated. All or nothing. swa_end, if
+ * not NULL, receives the hand-wheel angle at the new st->t (the last stage's). */
 int rr_rk4_step_k1(const rr_model *m, const rr_model_cache *c, const rr_steer *sr, rr_state *st,
-                   double h, const double k1[RR_NSTATE]);
+                   double h, const double k1[RR_NSTATE], double *swa_end);
 
 /* One Dormand-Prince 5(4) trial step: y_out = 5th-order solution, k7_out = f(t+h, y_out) (the
  * next step's k1: FSAL), err_norm = RMS of the error estimate scaled by atol + rtol |y|. */

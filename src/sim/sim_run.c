@@ -281,11 +281,15 @@ int rr_simulate(const rr_model *m, const rr_maneuver *man, const rr_sim_opts *o,
                 double bp = rr_steer_next_breakpoint(&sr, st.t);
                 double tn = bp < t1 - 1e-12 ? bp : t1;
                 rr_state prev = st;
-                if ((rc = rr_rk4_step_k1(m, &mc, &sr, &st, tn - st.t, k1)))
+                double swa_end; /* the steer at st.t, which the step's last stage used */
+                if ((rc = rr_rk4_step_k1(m, &mc, &sr, &st, tn - st.t, k1, &swa_end)))
                     return stop_nonfinite(res, m, man, rc, prev.t, prev.s, prev.t, d);
-                st.t = tn;
+                if (st.t != tn) { /* t + (tn - t) rounded elsewhere than tn */
+                    st.t = tn;
+                    swa_end = rr_steer_eval(&sr, st.t);
+                }
                 res->n_steps++;
-                rc = step_end(m, &mc, &sr, &st, k1, &out);
+                rc = rr_derivs_cached(m, &mc, st.s, swa_end, k1, &out);
                 res->n_derivs += 4;
                 if (rc)
                     return stop_nonfinite(res, m, man, rc, st.t, st.s, prev.t, d);

@@ -1037,11 +1037,12 @@ static RR_V4_INLINE int v4atan_k(v4d x, v4d *out) {
 
 /* The body of axles_lean_v4 and axles_lean_v4_dfz. With want_d, also the derivatives of each
  * wheel's Fy and Mz with respect to its own load (the chain rule through the same expressions;
- * the value path is the same operations either way, so the same bits). */
+ * the value path is the same operations either way, so the same bits). With fy_o (and mz_o) the
+ * forces go there instead of f. */
 static RR_V4_INLINE int axles_lean_body(const rr_tyre_axles_prep *ap, const double alpha[2],
                                         const double gamma[2], const double fz[4], double vx,
                                         rr_tyre_force f[4], int want_d, double dfy_o[4],
-                                        double dmz_o[4]) {
+                                        double dmz_o[4], double *fy_o, double *mz_o) {
 #define K_(name) v4load(ap->k[AK_##name]) /* a constant of each wheel */
     const v4d fzk = {fz[0], fz[1], fz[2], fz[3]};
     const v4l loaded = fzk > v4splat(0.0);
@@ -1148,6 +1149,11 @@ static RR_V4_INLINE int axles_lean_body(const rr_tyre_axles_prep *ap, const doub
         }
     }
 #undef K_
+    if (fy_o) { /* the simulator's layout: two arrays */
+        memcpy(fy_o, &fyo, sizeof fyo);
+        memcpy(mz_o, &mzo, sizeof mzo);
+        return 1;
+    }
     for (int k = 0; k < 4; k++) {
         f[k].fx = 0.0;
         f[k].fy = fyo[k];
@@ -1162,7 +1168,16 @@ __attribute__((target_clones("avx2", "default")))
 static int
 axles_lean_v4(const rr_tyre_axles_prep *ap, const double alpha[2], const double gamma[2],
               const double fz[4], double vx, rr_tyre_force f[4]) {
-    return axles_lean_body(ap, alpha, gamma, fz, vx, f, 0, NULL, NULL);
+    return axles_lean_body(ap, alpha, gamma, fz, vx, f, 0, NULL, NULL, NULL, NULL);
+}
+
+#if defined(__x86_64__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+static int
+axles_lean_v4_fy_mz(const rr_tyre_axles_prep *ap, const double alpha[2], const double gamma[2],
+                    const double fz[4], double vx, double fy[4], double mz[4]) {
+    return axles_lean_body(ap, alpha, gamma, fz, vx, NULL, 0, NULL, NULL, fy, mz);
 }
 
 #if defined(__x86_64__)
@@ -1171,7 +1186,7 @@ __attribute__((target_clones("avx2", "default")))
 static int
 axles_lean_v4_dfz(const rr_tyre_axles_prep *ap, const double alpha[2], const double gamma[2],
                   const double fz[4], double vx, rr_tyre_force f[4], double dfy[4], double dmz[4]) {
-    return axles_lean_body(ap, alpha, gamma, fz, vx, f, 1, dfy, dmz);
+    return axles_lean_body(ap, alpha, gamma, fz, vx, f, 1, dfy, dmz, NULL, NULL);
 }
 #endif
 
@@ -1252,6 +1267,17 @@ void rr_tyre_eval_axles_prep(const rr_tyre_axles_prep *a, const double alpha[2],
     }
     rr_tyre_eval_axle_prep(a->front, alpha[0], gamma[0], fz, vx, f);
     rr_tyre_eval_axle_prep(a->rear, alpha[1], gamma[1], fz + 2, vx, f + 2);
+}
+
+int rr_tyre_eval_axles_fy_mz(const rr_tyre_axles_prep *a, const double alpha[2],
+                             const double gamma[2], const double fz[4], double vx, double fy[4],
+                             double mz[4]) {
+#if defined(__GNUC__)
+    if (a->lean)
+        return axles_lean_v4_fy_mz(a, alpha, gamma, fz, vx, fy, mz);
+#endif
+    (void)a, (void)alpha, (void)gamma, (void)fz, (void)vx, (void)fy, (void)mz;
+    return 0;
 }
 
 int rr_tyre_eval_axles_dfz(const rr_tyre_axles_prep *a, const double alpha[2],
