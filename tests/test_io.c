@@ -483,6 +483,18 @@ static void test_traj_doc_up_to_date(void) {
     free(gen);
 }
 
+/* a scene given where a trajectory goes is named as such (it read "line 6: expected 1 fields") */
+static void test_traj_not_a_scene(void) {
+    rr_traj tr;
+    rr_diag d;
+    RR_CHECK(rr_traj_read(rr_test_src("scenes/fishhook.yaml"), &tr, NULL, &d) == RR_EPARSE);
+    char msg[1024];
+    rr_diag_format(&d, msg, sizeof msg);
+    RR_CHECK_MSG(strstr(msg, "got a YAML file") && strstr(msg, "rollreplay run") && d.line == 0,
+                 "%s", msg);
+    rr_traj_free(&tr);
+}
+
 int main(void) {
     const char *base = getenv("RR_BUILD_DIR");
     snprintf(tmpdir, sizeof tmpdir, "%s/test_io_tmp.%ld", base ? base : "/tmp", (long)getpid());
@@ -490,6 +502,7 @@ int main(void) {
         fprintf(stderr, "cannot create %s\n", tmpdir);
         return EXIT_FAILURE;
     }
+    RR_RUN(test_traj_not_a_scene);
     RR_RUN(test_atomic_write);
     RR_RUN(test_mkdirs);
     RR_RUN(test_lock);

@@ -460,6 +460,14 @@ int rr_traj_import(const char *path, const rr_import_map *m, rr_traj *tr, rr_imp
     if (!rep)
         rep = &rep_local;
     memset(rep, 0, sizeof *rep);
+    /* a scene where a trajectory goes: said so, not "line 6: expected 1 fields, got 6" */
+    size_t plen = strlen(path);
+    if ((plen > 5 && !strcmp(path + plen - 5, ".yaml")) ||
+        (plen > 4 && !strcmp(path + plen - 4, ".yml"))) {
+        rr_diag_set(d, path, 0, NULL, "a trajectory (CSV, as `rollreplay simulate` writes)",
+                    "a YAML file", "a scene is simulated and rendered by `rollreplay run`");
+        return RR_EPARSE;
+    }
     FILE *f = fopen(path, "rb");
     if (!f) {
         int e = errno;
