@@ -192,6 +192,8 @@ double rr_fast_cos(double x);
 void rr_fast_sincos(double x, double *sn, double *cs);
 /* rr_fast_sincos of x[0..n-1] in one call (the same values) */
 void rr_fast_sincos_n(int n, const double *x, double *sn, double *cs);
+/* rr_fast_sincos of x0..x3 in one call (the same values) */
+void rr_fast_sincos4(double x0, double x1, double x2, double x3, double sn[4], double cs[4]);
 double rr_fast_tan(double x);
 
 #endif

@@ -312,7 +312,22 @@ __attribute__((target_clones("avx2", "default")))
 #endif
 static int
 sincos4_small(const double *x, double *sn, double *cs);
+#if defined(__x86_64__)
+__attribute__((target_clones("avx2", "default")))
 #endif
+static int
+sincos4_small_args(double x0, double x1, double x2, double x3, double *sn, double *cs);
+#endif
+void rr_fast_sincos4(double x0, double x1, double x2, double x3, double sn[4], double cs[4]) {
+#if defined(__GNUC__)
+    if (sincos4_small_args(x0, x1, x2, x3, sn, cs))
+        return;
+#endif
+    sincos_i(x0, &sn[0], &cs[0]);
+    sincos_i(x1, &sn[1], &cs[1]);
+    sincos_i(x2, &sn[2], &cs[2]);
+    sincos_i(x3, &sn[3], &cs[3]);
+}
 void rr_fast_sincos_n(int n, const double *x, double *sn, double *cs) {
     int i = 0;
 #if defined(__GNUC__)
@@ -960,6 +975,22 @@ __attribute__((target_clones("avx2", "default")))
 static int
 sincos4_small(const double *x, double *sn, double *cs) {
     v4d v = v4load(x);
+    if (!v4all(v4abs(v) < v4splat(RR_PIO4_)))
+        return 0;
+    const v4d s = v4ksin(v), c = v4kcos(v);
+    memcpy(sn, &s, sizeof s);
+    memcpy(cs, &c, sizeof c);
+    return 1;
+}
+
+/* sincos4_small with the four values as arguments: they come in registers, not through a
+ * vector load of four scalars just stored (which the processor cannot forward from the stores) */
+#if defined(__x86_64__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+static int
+sincos4_small_args(double x0, double x1, double x2, double x3, double *sn, double *cs) {
+    const v4d v = {x0, x1, x2, x3};
     if (!v4all(v4abs(v) < v4splat(RR_PIO4_)))
         return 0;
     const v4d s = v4ksin(v), c = v4kcos(v);

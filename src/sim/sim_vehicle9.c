@@ -144,9 +144,9 @@ static RR_ALWAYS_INLINE_ int derivs9_body(const rr_model *m, const rr_model_cach
     double delta[4];
     delta[0] = delta[1] = swa / veh->steer_ratio;
     delta[2] = delta[3] = veh->c_delta_phi * phi;
-    const double ang[5] = {phi, th, delta[0], delta[2], s[RR_S_PSI]};
     double sn[5], cs[5];
-    rr_fast_sincos_n(5, ang, sn, cs);
+    rr_fast_sincos4(phi, th, delta[0], delta[2], sn, cs);
+    rr_fast_sincos(s[RR_S_PSI], &sn[4], &cs[4]);
     const double sf = sn[0], cf = cs[0], st = sn[1], ct = cs[1];
     const double sd[2] = {sn[2], sn[3]}, cd[2] = {cs[2], cs[3]};
     const double *xi = c->xi, *yi = c->yi;
