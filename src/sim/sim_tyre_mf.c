@@ -892,6 +892,7 @@ static RR_V4_INLINE v4d v4copysign(v4d r, v4d x) {
 static RR_V4_INLINE int v4all(v4l m) { /* lanes are 0 or all ones: one test, no branch per lane */
     return ((m[0] & m[1]) & (m[2] & m[3])) != 0;
 }
+static RR_V4_INLINE int v4any(v4l m) { return ((m[0] | m[1]) | (m[2] | m[3])) != 0; }
 static RR_V4_INLINE v4d v4load(const double k[4]) {
     v4d v;
     memcpy(&v, k, sizeof v);
@@ -916,50 +917,41 @@ static RR_V4_INLINE v4d v4kcos(v4d r) {
                           s * (v4splat(CS3) + s * (v4splat(CS4) + s * v4splat(CS5))))));
 }
 
-/* sin_i in four lanes for |x| < pi/4 or n = +-1; 0 otherwise */
-static RR_V4_INLINE int v4sin(v4d x, v4d *out) {
+/* The four-lane elementary functions below return sin_i, cos_i, tan_i, atan_i's value in every
+ * lane their fast range covers, and set the lanes it does not cover in *bad (the caller tests
+ * once, at the end, and then takes the scalar path: a value from such a lane is never used). */
+/* sin_i in four lanes for |x| < pi/4 or n = +-1 */
+static RR_V4_INLINE v4d v4sin(v4d x, v4l *bad) {
     v4d a = v4abs(x);
     v4l small = a < v4splat(RR_PIO4_);
     v4d y = a * v4splat(TWO_OVER_PI);
     v4l one = (y < v4splat(1.5)) & (y >= v4splat(0.5));
-    if (!v4all(small | one))
-        return 0;
-    if (v4all(small)) { /* the usual case: one polynomial */
-        *out = v4ksin(x);
-        return 1;
-    }
+    *bad |= ~(small | one);
+    if (v4all(small)) /* the usual case: one polynomial */
+        return v4ksin(x);
     v4d r1 = ((a - v4splat(RED_P1)) - v4splat(RED_P2)) - v4splat(RED_P3);
-    *out = v4sel(small, v4ksin(x), v4copysign(v4kcos(r1), x));
-    return 1;
+    return v4sel(small, v4ksin(x), v4copysign(v4kcos(r1), x));
 }
 
-/* cos_i in four lanes for |x| < pi/4 (kcos) or n = +-1 (-ksin(r1)); 0 otherwise */
-static RR_V4_INLINE int v4cos(v4d x, v4d *out) {
+/* cos_i in four lanes for |x| < pi/4 (kcos) or n = +-1 (-ksin(r1)) */
+static RR_V4_INLINE v4d v4cos(v4d x, v4l *bad) {
     v4d a = v4abs(x);
     v4l small = a < v4splat(RR_PIO4_);
     v4d y = a * v4splat(TWO_OVER_PI);
     v4l one = (y < v4splat(1.5)) & (y >= v4splat(0.5));
-    if (!v4all(small | one))
-        return 0;
-    if (v4all(small)) {
-        *out = v4kcos(x);
-        return 1;
-    }
+    *bad |= ~(small | one);
+    if (v4all(small))
+        return v4kcos(x);
     v4d r1 = ((a - v4splat(RED_P1)) - v4splat(RED_P2)) - v4splat(RED_P3);
-    if (v4all(one)) {
-        *out = -v4ksin(r1);
-        return 1;
-    }
-    *out = v4sel(small, v4kcos(x), -v4ksin(r1));
-    return 1;
+    if (v4all(one))
+        return -v4ksin(r1);
+    return v4sel(small, v4kcos(x), -v4ksin(r1));
 }
 
-/* tan_i in four lanes for |x| < pi/4 (ksin / kcos); 0 otherwise */
-static RR_V4_INLINE int v4tan(v4d x, v4d *out) {
-    if (!v4all(v4abs(x) < v4splat(RR_PIO4_)))
-        return 0;
-    *out = v4ksin(x) / v4kcos(x);
-    return 1;
+/* tan_i in four lanes for |x| < pi/4 (ksin / kcos) */
+static RR_V4_INLINE v4d v4tan(v4d x, v4l *bad) {
+    *bad |= ~(v4abs(x) < v4splat(RR_PIO4_));
+    return v4ksin(x) / v4kcos(x);
 }
 
 static RR_V4_INLINE v4d v4sgn1(v4d x) {
@@ -1038,18 +1030,19 @@ _Static_assert(AK_COUNT <= RR_TYRE_AXLES_NK, "rr_tyre_axles_prep.k is too small"
 /* atan_i's table, flattened: atan_flat[2 k + inv] = atan_t[k][inv] */
 static const double (*const atan_flat)[2] = &atan_t[0][0];
 
-/* atan_i in four lanes; 0 when a lane is outside |x| < 2^60 (or NaN). k = (int)(8 t + 0.5) is
- * taken in the vector: y rounded to an integer r by adding and subtracting 2^52 (exact for
- * 0 <= y < 2^52), minus 1 where that rounded up, is y truncated. */
-static RR_V4_INLINE int v4atan_k(v4d x, v4d *out) {
+/* atan_i in four lanes for |x| < 2^60 (a NaN or larger lane is set in *bad, and its table index
+ * held at 0). k = (int)(8 t + 0.5) is taken in the vector: y rounded to an integer r by adding
+ * and subtracting 2^52 (exact for 0 <= y < 2^52), minus 1 where that rounded up, is y
+ * truncated. */
+static RR_V4_INLINE v4d v4atan_k(v4d x, v4l *bad) {
     v4d a = v4abs(x);
-    if (!v4all(a < v4splat(0x1p60)))
-        return 0;
+    const v4l ok = a < v4splat(0x1p60);
+    *bad |= ~ok;
     v4l inv = a > v4splat(1.0);
     v4d t = v4sel(inv, v4splat(1.0) / a, a);
     v4d y = v4splat(8.0) * t + v4splat(0.5);
     v4d rn = (y + v4splat(0x1p52)) - v4splat(0x1p52);
-    v4d kd = rn - v4sel(rn > y, v4splat(1.0), v4splat(0.0));
+    v4d kd = v4sel(ok, rn - v4sel(rn > y, v4splat(1.0), v4splat(0.0)), v4splat(0.0));
     v4d c = v4splat(0.125) * kd;
     v4d u = v4sel(inv, c - t, t - c) / (v4splat(1.0) + t * c);
     v4d s = u * u;
@@ -1062,8 +1055,7 @@ static RR_V4_INLINE int v4atan_k(v4d x, v4d *out) {
         __builtin_convertvector(v4splat(2.0) * kd + v4sel(inv, v4splat(1.0), v4splat(0.0)), v4i);
     v4d hi = {atan_flat[j[0]][0], atan_flat[j[1]][0], atan_flat[j[2]][0], atan_flat[j[3]][0]};
     v4d lo = {atan_flat[j[0]][1], atan_flat[j[1]][1], atan_flat[j[2]][1], atan_flat[j[3]][1]};
-    *out = v4copysign(hi + (lo + tail), x);
-    return 1;
+    return v4copysign(hi + (lo + tail), x);
 }
 
 /* The body of axles_lean_v4 and axles_lean_v4_dfz. With want_d, also the derivatives of each
@@ -1080,9 +1072,9 @@ static RR_V4_INLINE int axles_lean_body(const rr_tyre_axles_prep *ap, const doub
     /* axle_in_lean in every lane (both lanes of an axle take the same values) */
     const int lf = fz[0] > 0.0 || fz[1] > 0.0, lr = fz[2] > 0.0 || fz[3] > 0.0;
     const v4l axle_loaded = {lf ? -1 : 0, lf ? -1 : 0, lr ? -1 : 0, lr ? -1 : 0};
-    v4d tan_a, sin_g;
-    if (!v4tan(v4pair(alpha[0], alpha[1]), &tan_a) || !v4sin(v4pair(gamma[0], gamma[1]), &sin_g))
-        return 0;
+    v4l bad = {0, 0, 0, 0}; /* lanes outside the fast ranges: the scalar path (return 0) */
+    const v4d tan_a = v4tan(v4pair(alpha[0], alpha[1]), &bad);
+    const v4d sin_g = v4sin(v4pair(gamma[0], gamma[1]), &bad);
     const v4d ta = v4sel(axle_loaded, tan_a, v4splat(0.0));
     const v4d gs = v4sel(axle_loaded, sin_g, v4splat(0.0));
     const v4d svv = v4splat(sgn1(vx));
@@ -1090,17 +1082,15 @@ static RR_V4_INLINE int axles_lean_body(const rr_tyre_axles_prep *ap, const doub
     const v4d vc2 = v4splat(vx * vx) + vsy * vsy;
     const v4d cosp = v4splat(vx) / ((v4d){sqrt(vc2[0]), sqrt(vc2[1]), sqrt(vc2[2]), sqrt(vc2[3])} +
                                     v4splat(MF_EPS)); /* 4.E6, 4.E6a */
-    v4d at_t, ctr;
-    if (!v4atan_k(K_(BT_C) * (ta * svv), &at_t) || !v4cos(K_(QCZ1) * at_t, &ctr))
-        return 0;
+    const v4d at_t = v4atan_k(K_(BT_C) * (ta * svv), &bad);
+    const v4d ctr = v4cos(K_(QCZ1) * at_t, &bad);
     /* axle_lean_v's wheel loop */
     const v4d m = K_(M);
     const v4d astar = (m * ta) * svv, gsk = m * gs;
     const v4d fz0p = K_(FZ0P);
     const v4d dfz = (fzk - fz0p) / fz0p;
     const v4d x = fzk / K_(KDEN0);
-    if (!v4all((v4abs(x) < v4splat(1e150)) | ~loaded))
-        return 0;
+    bad |= ~((v4abs(x) < v4splat(1e150)) | ~loaded);
     const v4d shape = v4splat(2.0) * x / (v4splat(1.0) + x * x);
     const v4d kya = K_(KYA_C) * shape;
     const v4d kyg0 = fzk * (K_(PKY6) + K_(PKY7) * dfz) * K_(KYG0_C);
@@ -1109,10 +1099,10 @@ static RR_V4_INLINE int axles_lean_body(const rr_tyre_axles_prep *ap, const doub
     const v4d dy = (K_(PDY1) + K_(PDY2) * dfz) * K_(MU_P) * K_(LMUY) * fzk;
     const v4d cy = K_(CY);
     const v4d by = kya / v4guard(cy * dy);
-    v4d at1, at0, s1, s0;
-    if (!v4atan_k(by * ay, &at1) || !v4sin(cy * at1, &s1) || !v4atan_k(by * astar, &at0) ||
-        !v4sin(cy * at0, &s0))
-        return 0;
+    const v4d at1 = v4atan_k(by * ay, &bad);
+    const v4d s1 = v4sin(cy * at1, &bad);
+    const v4d at0 = v4atan_k(by * astar, &bad);
+    const v4d s0 = v4sin(cy * at0, &bad);
     const v4d fy = dy * s1 + v4splat(0.0);
     const v4d fy0 = v4sel(gsk != v4splat(0.0), dy * s0 + v4splat(0.0), fy);
     const v4d t0 = K_(QDZ1) * fzk * K_(DT_C) * svv * ctr * cosp;
@@ -1135,6 +1125,8 @@ static RR_V4_INLINE int axles_lean_body(const rr_tyre_axles_prep *ap, const doub
     /* no load: zero forces (mirrored zeros, as the scalar loop) */
     const v4d zero = v4splat(0.0) * m;
     const v4d fyo = v4sel(loaded, fy * m, zero), mzo = v4sel(loaded, mz * m, zero);
+    if (v4any(bad)) /* a lane outside a fast range: nothing written, the caller goes scalar */
+        return 0;
     if (want_d) {
         /* d/dFz of every term above, in the same order */
         const v4d one = v4splat(1.0);
@@ -1152,8 +1144,9 @@ static RR_V4_INLINE int axles_lean_body(const rr_tyre_axles_prep *ap, const doub
         const v4d u1 = by * ay, u0 = by * astar;
         const v4d d_at1 = (d_by * ay + by * d_shy) / (one + u1 * u1);
         const v4d d_at0 = (d_by * astar) / (one + u0 * u0);
-        v4d c1, c0;
-        if (!v4cos(cy * at1, &c1) || !v4cos(cy * at0, &c0)) {
+        v4l badc = {0, 0, 0, 0};
+        v4d c1 = v4cos(cy * at1, &badc), c0 = v4cos(cy * at0, &badc);
+        if (v4any(badc)) {
             for (int k = 0; k < 4; k++) { /* past the fast range: libm (a derivative only) */
                 c1[k] = cos(cy[k] * at1[k]);
                 c0[k] = cos(cy[k] * at0[k]);
