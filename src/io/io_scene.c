@@ -765,6 +765,34 @@ static int flatten_file(ctx *c, const char *path, const char *prefix, size_t str
     return st;
 }
 
+/* 1 for a decimal number as YAML reads it as a plain scalar of the same text: [+-] digits
+ * [. digits] [e [+-] digits] (or .digits); nothing else (no spaces, hex, .inf, 1_000, 1:20) */
+static int plain_number(const char *s) {
+    const char *p = s;
+    if (*p == '+' || *p == '-')
+        p++;
+    int digits = 0;
+    while (*p >= '0' && *p <= '9')
+        p++, digits++;
+    if (*p == '.') {
+        p++;
+        while (*p >= '0' && *p <= '9')
+            p++, digits++;
+    }
+    if (!digits)
+        return 0;
+    if (*p == 'e' || *p == 'E') {
+        p++;
+        if (*p == '+' || *p == '-')
+            p++;
+        if (!(*p >= '0' && *p <= '9'))
+            return 0;
+        while (*p >= '0' && *p <= '9')
+            p++;
+    }
+    return *p == '\0';
+}
+
 /* one --set key=value */
 static int flatten_override(ctx *c, const char *ov) {
     const char *eq = strchr(ov, '=');
@@ -780,6 +808,27 @@ static int flatten_override(ctx *c, const char *ov) {
             snprintf(c->d->key, sizeof c->d->key, "%s", key);
         }
         return st;
+    }
+    /* a decimal number for a leaf key: the plain scalar YAML would give, without parsing it */
+    if (plain_number(val)) {
+        int k = find_key(key);
+        const char *sub = NULL;
+        if (k < 0 && !strncmp(key, "tyre.scaling.", 13) && key[13]) {
+            k = find_key("tyre.scaling");
+            sub = key + 13;
+        }
+        if (k >= 0 && strcmp(key, "tyre.scaling") != 0) {
+            assign *a = new_assign(c);
+            if (!a)
+                return RR_ENOMEM;
+            a->k = k;
+            snprintf(a->key, sizeof a->key, "%s", key);
+            if (sub)
+                snprintf(a->sub, sizeof a->sub, "%.31s", sub); /* as add_leaf truncates it */
+            a->file = "--set";
+            a->src = SRC_SET;
+            return raw_scalar(val, &a->v);
+        }
     }
     /* the value as a YAML node (quotes, lists); plain text for strings it does not parse as */
     struct fy_document *fyd = NULL;
