@@ -1075,6 +1075,8 @@ static RR_V4_INLINE int axles_lean_body(const rr_tyre_axles_prep *ap, const doub
     v4l bad = {0, 0, 0, 0}; /* lanes outside the fast ranges: the scalar path (return 0) */
     const v4d tan_a = v4tan(v4pair(alpha[0], alpha[1]), &bad);
     const v4d sin_g = v4sin(v4pair(gamma[0], gamma[1]), &bad);
+    if (v4any(bad)) /* a slip beyond 45 deg (a spun-out vehicle): scalar, before any work */
+        return 0;
     const v4d ta = v4sel(axle_loaded, tan_a, v4splat(0.0));
     const v4d gs = v4sel(axle_loaded, sin_g, v4splat(0.0));
     const v4d svv = v4splat(sgn1(vx));
