@@ -310,17 +310,7 @@ static int parse_args(int argc, char **argv, int is_run, render_args *a) {
             rr_video_format vf;
             if (rr_video_format_from_path(v, &vf))
                 return rr_cli_bad_value(NULL, o, v, "a file name ending in .mp4, .webm or .gif");
-            /* the video's directory must exist: fail now, not after simulating and drawing */
-            char dir[1024];
-            struct stat sb;
-            rr_path_dirname(v, dir, sizeof dir);
-            if (stat(dir, &sb) != 0 || !S_ISDIR(sb.st_mode)) {
-                char exp[1200];
-                snprintf(exp, sizeof exp, "a file in an existing directory (%.1100s is not one)",
-                         dir);
-                return rr_cli_bad_value(NULL, o, v, exp);
-            }
-            ro->video = v;
+            ro->video = v; /* its directory: video_dir_check, once the output directory is known */
         } else if (!strcmp(o, "--no-frames")) {
             ro->png = 0;
         } else if (!strcmp(o, "--no-keyframes")) {
@@ -500,6 +490,34 @@ static int write_slurm(const render_args *a, const char *outdir) {
                "--dependency=afterok:$jid %s\n",
                res.array_script, res.assemble_script);
     return 0;
+}
+
+/* p without trailing slashes and a leading "./", for comparing two spellings of a directory */
+static const char *path_plain(char *p) {
+    size_t n = strlen(p);
+    while (n > 1 && p[n - 1] == '/')
+        p[--n] = '\0';
+    return strncmp(p, "./", 2) ? p : p + 2;
+}
+
+/* --video's directory must exist, or be the output directory (which the command creates, so
+ * `run SCENE --video out/NAME/NAME.mp4` works from a clean clone): checked before simulating or
+ * drawing. Returns -1 to go on, else the exit status. */
+static int video_dir_check(const render_args *a, const char *outdir) {
+    if (!a->o.video)
+        return -1;
+    char dir[1024], out[1024];
+    rr_path_dirname(a->o.video, dir, sizeof dir);
+    snprintf(out, sizeof out, "%s", outdir);
+    struct stat sb;
+    if (!strcmp(path_plain(dir), path_plain(out)) || (stat(dir, &sb) == 0 && S_ISDIR(sb.st_mode)))
+        return -1;
+    char exp[2400];
+    snprintf(exp, sizeof exp,
+             "a file in an existing directory or in the output directory %.1000s (%.1000s is "
+             "neither)",
+             outdir, dir);
+    return rr_cli_bad_value(NULL, "--video", a->o.video, exp);
 }
 
 /* replays tr into outdir and prints what was written and where the time went */
@@ -682,8 +700,10 @@ int cmd_render(int argc, char **argv) {
             snprintf(outdir, sizeof outdir, "%s", a.outdir);
         else
             rr_path_dirname(a.traj_path, outdir, sizeof outdir);
-        rc = render_traj(&tr, a.traj_path, sha, scene_name, scene_sha, scene_inputs, &a, outdir,
-                         imp);
+        rc = video_dir_check(&a, outdir);
+        if (rc < 0)
+            rc = render_traj(&tr, a.traj_path, sha, scene_name, scene_sha, scene_inputs, &a, outdir,
+                             imp);
         rr_traj_free(&tr);
     }
 done:
@@ -743,6 +763,11 @@ int cmd_run(int argc, char **argv) {
         snprintf(outdir, sizeof outdir, "%s", a.outdir);
     else
         rr_cli_default_outdir(sc, outdir, sizeof outdir);
+    if ((rc = video_dir_check(&a, outdir)) >= 0) {
+        rr_scene_free(sc);
+        free(sc);
+        return rc;
+    }
     char tpath[1100], sha[65];
     snprintf(tpath, sizeof tpath, "%s/trajectory.csv", outdir);
     /* resuming, or one part of a split render: the trajectory already simulated is the one the
