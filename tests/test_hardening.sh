@@ -115,6 +115,12 @@ printf 't_s,phi_rad,ay_mps2\n0,0,0\n0.1,nan,0.1\n0.2,nan,nan\n0.3,0.01,0.2\n' > 
 check "nan in a trajectory: a warning" 0 "$RR" render "$tmp/nan.csv" -o "$tmp/nan" --size 64x48 --msaa 0
 expect_err "nan.csv: warning: not-a-number values \(nan\), drawn as 0 \(at rest\): phi at t = 0.1..0.2 s \(2 rows\), ay at t = 0.2 s"
 
+# finite but huge values (1e308 rad of roll, 1e308 m away): the HUD's tick loops ran for ever
+# (a hang that SIGTERM does not end: the frame never finishes); now the frames are drawn at once
+printf 't_s,phi_rad,x_m,y_m\n0,1e308,1e308,-1e308\n0.1,-1e308,1e308,1e308\n' > "$tmp/huge.csv"
+check "1e308 values render without hanging" 0 "$RR" render "$tmp/huge.csv" -o "$tmp/hg" --size 320x180 --msaa 0 --quiet
+[ -s "$tmp/hg/frames/frame_000003.png" ] || bad "no frames for the 1e308 trajectory"
+
 # budgets, checked before any work: the 1e12-second two-row trajectory is refused at once, and
 # nothing is drawn or created
 check "1e12 s trajectory refused before drawing" 2 "$RR" render tests/data/bad/traj/far_future.csv \

@@ -122,6 +122,13 @@ static void bar_needle(cairo_t *cr, const rr_hud *hud, const hud_layout *L, doub
     cairo_stroke(cr);
 }
 
+/* 1 when the multiples of step in [lo, hi] are a few ticks to draw: finite, step > 0, at most
+ * 1000 of them. A trajectory may hold any finite value (1e308 rad of roll): its scales then span
+ * ranges whose tick loops would run for ever (or from LONG_MIN); those ticks are left out. */
+static int ticks_ok(double lo, double hi, double step) {
+    return isfinite(lo) && isfinite(hi) && isfinite(step) && step > 0 && fabs(lo / step) < 1e15 &&
+           fabs(hi / step) < 1e15 && (hi - lo) / step <= 1000.0;
+}
 static void gauge_static(cairo_t *cr, const rr_hud *hud, const hud_layout *L,
                          const rr_hud_input *in) {
     const hud_style *st = hud->st;
@@ -173,7 +180,9 @@ static void gauge_static(cairo_t *cr, const rr_hud *hud, const hud_layout *L,
     step = hud_nice_step(hi - lo, 5.0);
     minor = 0.5 * step;
     hud_set_rgba(cr, st->tick);
-    for (long k = (long)ceil(lo / minor - 1e-9); k * minor <= hi + 1e-9; k++) {
+    const int tick_ok = ticks_ok(lo, hi, minor);
+    for (long k = tick_ok ? (long)ceil(lo / minor - 1e-9) : 0; tick_ok && k * minor <= hi + 1e-9;
+         k++) {
         double v = k * minor, a = gauge_angle(hud, v), c = cos(a), sn = sin(a);
         int major = (k % 2) == 0;
         double r1 = L->gauge_r - 0.5 * band - 2.0 * s, r2 = r1 - (major ? 8.0 : 4.0) * s;
@@ -605,7 +614,8 @@ static void curve(cairo_t *cr, const rr_hud *hud, const hud_layout *L, int n, co
 static void y_grid(cairo_t *cr, const rr_hud *hud, hud_box p, double lo, double hi, double step,
                    double zero_w) {
     const hud_style *st = hud->st;
-    for (long k = (long)ceil(lo / step - 1e-9); k * step <= hi + 1e-9; k++) {
+    const int ok = ticks_ok(lo, hi, step);
+    for (long k = ok ? (long)ceil(lo / step - 1e-9) : 0; ok && k * step <= hi + 1e-9; k++) {
         double v = k * step, y = plot_y(p, v, lo, hi);
         char buf[32];
         if (k == 0)
@@ -652,7 +662,9 @@ static void chart_static(cairo_t *cr, const rr_hud *hud, const hud_layout *L,
 
     /* time grid across both plots, labels under the roll plot */
     tstep = hud_nice_step(rg->t1 - rg->t0, 10.0);
-    for (long k = (long)ceil(rg->t0 / tstep - 1e-9); k * tstep <= rg->t1 + 1e-9; k++) {
+    const int tok = ticks_ok(rg->t0, rg->t1, tstep);
+    for (long k = tok ? (long)ceil(rg->t0 / tstep - 1e-9) : 0; tok && k * tstep <= rg->t1 + 1e-9;
+         k++) {
         double t = k * tstep, x = floor(chart_x(hud, L, t)) + 0.5;
         char buf[32];
         cairo_new_path(cr);
