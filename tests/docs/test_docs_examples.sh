@@ -2,14 +2,15 @@
 # test_docs_examples: every example of README.md and docs/*.md runs as written, in order.
 # usage: test_docs_examples.sh ROLLREPLAY BUILD_DIR WORK [FILE.md ...]   (from the source root)
 #
-# The convention (README.md, "Examples in the docs"):
+# The convention (README.md, "Examples in the docs are tested"):
 # - a ```sh block is a runnable example: its lines run with `bash -euo pipefail` in a fresh copy
 #   of the source tree, the file's blocks in order in the same copy (each file starts clean);
 # - a ```console block is a transcript: each `$ ` line (with its `\` continuations) runs, and the
 #   lines under it must appear in its standard output + error (whitespace runs compared as one
 #   space, so the docs may wrap them); a command shown without output must exit 0;
 # - `<!-- docs-test: skip (REASON) -->` on the line before a fence skips that block (printed with
-#   its reason); every other block (```text, ```yaml, none) is not an example.
+#   its reason); every other block (```text, ```yaml, none) is not an example; ```bash and
+#   ```shell are refused (use ```sh), so that no example goes untested by its label.
 # In the copy `rollreplay` on PATH and `./build/rollreplay` are ROLLREPLAY, `./build/bench` is
 # BUILD_DIR/bench. The first failing block ends the test, naming file, line and its output.
 # RR_DOCS_KEEP=1 keeps WORK after a pass (it is always kept after a failure).
@@ -77,6 +78,8 @@ extract() {
         /^[ \t]*```/ {
             match($0, /^[ \t]*/); indent = substr($0, 1, RLENGTH)
             lang = substr($0, RLENGTH + 4); sub(/[ \t].*$/, "", lang)
+            if (lang == "bash" || lang == "shell" || lang == "zsh" || lang == "shell-session")
+                fail("```" lang " is neither run nor checked: ```sh for an example, ```console for a transcript, ```text for a synopsis")
             kind = (lang == "sh" || lang == "console") ? lang : "other"
             if (marker != "" && kind == "other") fail("a docs-test marker before a block that is not ```sh or ```console")
             if (marker != "") kind = "skip"
