@@ -7,8 +7,8 @@
  *
  * Command (H.264 case):
  *   ffmpeg -hide_banner -nostdin -loglevel error -f rawvideo -pix_fmt rgb24 -s WxH
- *          -framerate FPS -i pipe:0 -an -c:v libx264 -crf 20 -pix_fmt yuv420p
- *          -movflags +faststart -f mp4 -y TEMP
+ *          -framerate FPS -i pipe:0 -an -c:v libx264 -crf 20 -preset veryfast -threads 1
+ *          -pix_fmt yuv420p -movflags +faststart -f mp4 -y TEMP
  * VP9 adds -b:v 0 (constant quality); GIF builds a palette (palettegen/paletteuse). */
 #include <errno.h>
 #include <fcntl.h>
@@ -276,6 +276,14 @@ int rr_video_open(rr_video **out, const char *path, int w, int h, const rr_video
         if (preset) {
             arg(a, "-preset");
             arg(a, preset);
+        }
+        /* x264 on one thread: the drawing (llvmpipe's rasteriser threads) and the PNG writer
+         * want the same two cores, and one x264 thread at veryfast encodes 720p at about 45
+         * frames/s, faster than frames are drawn. On the default clip it took 7 % less CPU than
+         * x264's own choice (3 threads here) for a file of the same size (issue 16) */
+        if (!strcmp(codec, "libx264")) {
+            arg(a, "-threads");
+            arg(a, "1");
         }
         arg(a, "-pix_fmt");
         arg(a, "yuv420p");
