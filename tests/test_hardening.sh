@@ -121,6 +121,26 @@ printf 't_s,phi_rad,x_m,y_m\n0,1e308,1e308,-1e308\n0.1,-1e308,1e308,1e308\n' > "
 check "1e308 values render without hanging" 0 "$RR" render "$tmp/huge.csv" -o "$tmp/hg" --size 320x180 --msaa 0 --quiet
 [ -s "$tmp/hg/frames/frame_000003.png" ] || bad "no frames for the 1e308 trajectory"
 
+# a FIFO where an input is expected: open() waited for a writer for ever (SIGTERM did not end
+# it); now every reader opens without waiting and refuses what is not a regular file
+mkfifo "$tmp/fifo.csv" "$tmp/fifo.yaml"
+check "render of a FIFO trajectory" 2 "$RR" render "$tmp/fifo.csv" -o "$tmp/ff1" --quiet
+expect_err "fifo.csv: expected a regular file, got a FIFO"
+check "simulate of a FIFO scene" 2 "$RR" simulate "$tmp/fifo.yaml" -o "$tmp/ff1" --quiet
+expect_err "fifo.yaml: expected a regular file, got a FIFO"
+check "figures of a FIFO spec" 2 "$RR" figures "$tmp/fifo.yaml" -o "$tmp/ff1" --quiet
+mkdir -p "$tmp/fa" "$tmp/fb" && printf 't_s,phi_rad\n0,0\n0.1,0.01\n' > "$tmp/fa.csv"
+"$RR" render "$tmp/fa.csv" -o "$tmp/far" --size 64x48 --msaa 0 --quiet --no-keyframes &&
+    cp "$tmp/far/frames/frame_000000.png" "$tmp/fa/" || bad "render for the FIFO checks"
+mkfifo "$tmp/fb/frame_000000.png"
+check "compare with a FIFO frame" 2 "$RR" compare "$tmp/fa" "$tmp/fb" --quiet
+expect_err "fb/frame_000000.png: expected a regular file, got a FIFO"
+check "compare --mask-image FIFO" 2 "$RR" compare "$tmp/fa" "$tmp/fa" --mask-image "$tmp/fb/frame_000000.png"
+expect_err "expected a regular file, got a FIFO"
+rm "$tmp/far/journal/"*.log && mkfifo "$tmp/far/journal/part_000000-000003.log"
+check "frames --check with a FIFO journal log" 2 "$RR" frames "$tmp/far" --check
+expect_err "part_000000-000003.log: expected a regular file, got a FIFO"
+
 # budgets, checked before any work: the 1e12-second two-row trajectory is refused at once, and
 # nothing is drawn or created
 check "1e12 s trajectory refused before drawing" 2 "$RR" render tests/data/bad/traj/far_future.csv \

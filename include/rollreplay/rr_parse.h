@@ -13,6 +13,7 @@
 #define RR_PARSE_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "rr_common.h"
 
@@ -33,6 +34,14 @@ int rr_text_check(const char *file, const char *buf, size_t n, rr_diag *d);
  * with rr_text_check. Returns RR_OK (caller frees *out), RR_ENOTFOUND / RR_EIO with the errno text
  * in d, RR_ERANGE for a file over max_bytes, RR_EPARSE for bad text. On failure *out is NULL. */
 int rr_text_load(const char *path, size_t max_bytes, char **out, size_t *len, rr_diag *d);
+
+/* Opens path for reading when it is a regular file: the open itself does not wait (O_NONBLOCK,
+ * so a FIFO without a writer or a device never blocks: the read of a FIFO named like an input
+ * hung compare, render and figures for ever), then fstat must say a regular file, then reads
+ * block again. Returns the stream ("rb"; the caller fcloses it), or NULL with *status set to
+ * RR_ENOTFOUND / RR_EIO and d naming the file and, for anything but a regular file, what it is
+ * ("expected a regular file, got a FIFO"). Nullable: status, d. */
+FILE *rr_fopen_regular(const char *path, int *status, rr_diag *d);
 
 /* Largest text input accepted by rr_text_load callers (scenes, .tir, tables): 64 MiB. */
 #define RR_TEXT_MAX_BYTES ((size_t)64 << 20)

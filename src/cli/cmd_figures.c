@@ -77,7 +77,7 @@ static int is_spec(const char *path) {
     size_t l = strlen(path);
     if (!(l > 5 && (!strcmp(path + l - 5, ".yaml") || !strcmp(path + l - 4, ".yml"))))
         return 0;
-    FILE *f = fopen(path, "r");
+    FILE *f = rr_fopen_regular(path, NULL, NULL); /* a FIFO never blocks */
     if (!f)
         return 0;
     char line[512];

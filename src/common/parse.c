@@ -110,22 +110,74 @@ int rr_text_check(const char *file, const char *buf, size_t n, rr_diag *d) {
     return st;
 }
 
+/* what a file that is not a regular one is, for messages */
+static const char *file_kind(mode_t m) {
+    return S_ISDIR(m)                 ? "a directory"
+           : S_ISFIFO(m)              ? "a FIFO"
+           : S_ISCHR(m) || S_ISBLK(m) ? "a device"
+           : S_ISSOCK(m)              ? "a socket"
+                                      : "something else";
+}
+
+/* open(2) for reading without waiting (a FIFO), then blocking reads again */
+static int open_nowait(const char *path) {
+    int fd = open(path, O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+    if (fd >= 0) {
+        int fl = fcntl(fd, F_GETFL);
+        if (fl >= 0)
+            (void)fcntl(fd, F_SETFL, fl & ~O_NONBLOCK);
+    }
+    return fd;
+}
+
+FILE *rr_fopen_regular(const char *path, int *status, rr_diag *d) {
+    int fd = open_nowait(path);
+    if (fd < 0) {
+        int e = errno;
+        rr_diag_set(d, path, 0, NULL, NULL, NULL, "cannot open: %s", strerror(e));
+        if (status)
+            *status = e == ENOENT || e == ENOTDIR ? RR_ENOTFOUND : RR_EIO;
+        return NULL;
+    }
+    struct stat sb;
+    int fs = fstat(fd, &sb);
+    if (fs != 0 || !S_ISREG(sb.st_mode)) {
+        if (fs != 0)
+            rr_diag_set(d, path, 0, NULL, NULL, NULL, "cannot open: %s", strerror(errno));
+        else
+            rr_diag_set(d, path, 0, NULL, "a regular file", file_kind(sb.st_mode), NULL);
+        close(fd);
+        if (status)
+            *status = RR_EIO;
+        return NULL;
+    }
+    FILE *f = fdopen(fd, "rb");
+    if (!f) {
+        close(fd);
+        rr_diag_set(d, path, 0, NULL, NULL, NULL, "cannot open: out of memory");
+        if (status)
+            *status = RR_ENOMEM;
+    }
+    return f;
+}
+
 int rr_text_load(const char *path, size_t max_bytes, char **out, size_t *len, rr_diag *d) {
     *out = NULL;
     if (len)
         *len = 0;
-    int fd = open(path, O_RDONLY | O_CLOEXEC);
+    int fd = open_nowait(path);
     if (fd < 0) {
         int e = errno;
         rr_diag_set(d, path, 0, NULL, NULL, NULL, "cannot open: %s", strerror(e));
         return e == ENOENT ? RR_ENOTFOUND : RR_EIO;
     }
     struct stat sb;
-    if (fstat(fd, &sb) != 0 || !S_ISREG(sb.st_mode)) {
-        int e = errno;
-        rr_diag_set(d, path, 0, NULL, "a regular file",
-                    S_ISDIR(sb.st_mode) ? "a directory" : "something else", "%s",
-                    S_ISDIR(sb.st_mode) || !e ? "" : strerror(e));
+    int fs = fstat(fd, &sb);
+    if (fs != 0 || !S_ISREG(sb.st_mode)) {
+        if (fs != 0)
+            rr_diag_set(d, path, 0, NULL, NULL, NULL, "cannot open: %s", strerror(errno));
+        else
+            rr_diag_set(d, path, 0, NULL, "a regular file", file_kind(sb.st_mode), NULL);
         close(fd);
         return RR_EIO;
     }

@@ -12,6 +12,7 @@
 
 #include "rollreplay/rr_compare.h"
 #include "rollreplay/rr_io.h"
+#include "rollreplay/rr_parse.h"
 
 void rr_names_free(char **names, int n) {
     if (!names)
@@ -89,7 +90,7 @@ typedef struct copy_src {
 
 static int copy_cb(FILE *f, void *user) {
     const copy_src *s = user;
-    FILE *in = fopen(s->path, "rb");
+    FILE *in = rr_fopen_regular(s->path, NULL, NULL);
     if (!in)
         return RR_EIO;
     char buf[65536];
@@ -107,11 +108,10 @@ static int copy_cb(FILE *f, void *user) {
 }
 
 int rr_compare_copy_file(const char *src, const char *dst, rr_diag *d) {
-    FILE *in = fopen(src, "rb");
-    if (!in) {
-        rr_diag_set(d, src, 0, NULL, "a readable file", NULL, "%s", strerror(errno));
-        return RR_EIO;
-    }
+    int st = RR_EIO;
+    FILE *in = rr_fopen_regular(src, &st, d); /* a FIFO never blocks */
+    if (!in)
+        return st == RR_ENOTFOUND ? RR_EIO : st;
     fclose(in);
     copy_src s = {src};
     return rr_write_atomic(dst, copy_cb, &s, d);

@@ -44,7 +44,7 @@ void rr_image_compare_opts_default(rr_image_compare_opts *o) {
 int rr_png_check_pixels(const char *path, long long max_pixels, rr_diag *d) {
     static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     unsigned char h[24];
-    FILE *f = fopen(path, "rb");
+    FILE *f = rr_fopen_regular(path, NULL, NULL); /* a FIFO: rr_png_read says so */
     if (!f)
         return RR_OK;
     size_t got = fread(h, 1, sizeof h, f);

@@ -83,7 +83,7 @@ static void on_row(int ch, void *user) {
 }
 
 static int read_times(const char *path, rr_frames_info *fi, rr_diag *d) {
-    FILE *f = fopen(path, "rb");
+    FILE *f = rr_fopen_regular(path, NULL, NULL); /* a FIFO never blocks */
     if (!f)
         return RR_OK; /* no frames.csv: times unknown */
     struct csv_parser p;

@@ -18,6 +18,7 @@
 #include <nettle/sha2.h>
 
 #include "rollreplay/rr_io.h"
+#include "rollreplay/rr_parse.h"
 void rr_path_dirname(const char *path, char *buf, size_t n) {
     const char *slash = strrchr(path, '/');
     if (!slash)
@@ -356,12 +357,10 @@ int rr_mkdirs(const char *path, rr_diag *d) {
 int rr_file_sha256(const char *path, char hex[65], rr_diag *d) {
     RR_ASSERT(path && hex);
     hex[0] = '\0';
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        int e = errno;
-        rr_diag_set(d, path, 0, NULL, NULL, NULL, "cannot open: %s", strerror(e));
-        return e == ENOENT ? RR_ENOTFOUND : RR_EIO;
-    }
+    int ost = RR_EIO;
+    FILE *f = rr_fopen_regular(path, &ost, d); /* a FIFO never blocks */
+    if (!f)
+        return ost;
     struct sha256_ctx ctx;
     sha256_init(&ctx);
     unsigned char buf[65536];

@@ -11,6 +11,7 @@
 #include <png.h>
 
 #include "rollreplay/rr_io.h"
+#include "rollreplay/rr_parse.h"
 
 typedef struct png_err {
     char msg[256];
@@ -134,12 +135,10 @@ int rr_png_write_atomic(const char *path, const rr_image *img, int level, int dr
 int rr_png_read(const char *path, rr_image *img, rr_diag *d) {
     RR_ASSERT(path && img);
     memset(img, 0, sizeof *img);
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        int e = errno;
-        rr_diag_set(d, path, 0, NULL, NULL, NULL, "cannot open: %s", strerror(e));
-        return e == ENOENT ? RR_ENOTFOUND : RR_EIO;
-    }
+    int ost = RR_EIO;
+    FILE *f = rr_fopen_regular(path, &ost, d); /* a FIFO never blocks */
+    if (!f)
+        return ost;
     unsigned char sig[8];
     if (fread(sig, 1, 8, f) != 8 || png_sig_cmp(sig, 0, 8) != 0) {
         fclose(f);

@@ -1261,13 +1261,16 @@ static int load_table(ctx *c) {
     if (!path[0])
         return err_at(c, RR_EPARSE, "maneuver.table", "a CSV file for maneuver type table", "none",
                       NULL);
-    FILE *f = fopen(path, "rb");
+    int ost = RR_EIO;
+    rr_diag od;
+    rr_diag_clear(&od);
+    FILE *f = rr_fopen_regular(path, &ost, &od); /* a FIFO never blocks */
     if (!f) {
-        int e = errno;
         origin o = where(c, "maneuver.table");
-        rr_diag_set(c->d, o.file, o.line, "maneuver.table", NULL, NULL, "cannot open %s: %s", path,
-                    strerror(e));
-        return e == ENOENT ? RR_ENOTFOUND : RR_EIO;
+        char why[640];
+        rr_diag_format(&od, why, sizeof why);
+        rr_diag_set(c->d, o.file, o.line, "maneuver.table", NULL, NULL, "cannot open %s", why);
+        return ost;
     }
     table_reader r;
     memset(&r, 0, sizeof r);

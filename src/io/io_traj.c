@@ -468,12 +468,10 @@ int rr_traj_import(const char *path, const rr_import_map *m, rr_traj *tr, rr_imp
                     "a YAML file", "a scene is simulated and rendered by `rollreplay run`");
         return RR_EPARSE;
     }
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        int e = errno;
-        rr_diag_set(d, path, 0, NULL, NULL, NULL, "cannot open: %s", strerror(e));
-        return e == ENOENT ? RR_ENOTFOUND : RR_EIO;
-    }
+    int ost = RR_EIO;
+    FILE *f = rr_fopen_regular(path, &ost, d); /* a FIFO never blocks */
+    if (!f)
+        return ost;
     reader *r = calloc(1, sizeof *r);
     struct csv_parser csv;
     if (!r || csv_init(&csv, CSV_APPEND_NULL) != 0) {

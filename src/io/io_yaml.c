@@ -25,6 +25,8 @@ int io_yaml_read(const char *path, const char *what, char **text, size_t *len, r
         rr_diag_set(d, path, 0, NULL, what, "a directory", NULL);
         return RR_EIO;
     }
+    if (!S_ISREG(sb.st_mode)) /* a FIFO's size is 0: it is not "an empty file" */
+        return rr_text_load(path, RR_TEXT_MAX_BYTES, text, len, d);
     if (sb.st_size == 0) {
         rr_diag_set(d, path, 0, NULL, "a YAML mapping", "an empty file", NULL);
         return RR_EPARSE;

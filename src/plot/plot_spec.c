@@ -666,7 +666,7 @@ int rr_plot_set_load(const char *path, rr_plot_set *s, rr_diag *d) {
     ctx c = {path, d};
     rr_diag_clear(d);
     snprintf(s->path, sizeof s->path, "%s", path);
-    FILE *probe = fopen(path, "rb");
+    FILE *probe = rr_fopen_regular(path, NULL, NULL); /* a FIFO never blocks */
     if (!probe) {
         rr_diag_set(d, path, 0, NULL, NULL, NULL, "cannot open the figure spec");
         return RR_ENOTFOUND;

@@ -21,6 +21,7 @@
 
 #include "replay_internal.h"
 #include "rollreplay/rr_io.h"
+#include "rollreplay/rr_parse.h"
 
 void rj_part_path(char *buf, size_t n, const char *outdir, long a, long b, const char *ext) {
     snprintf(buf, n, "%s/journal/part_%06ld-%06ld.%s", outdir, a, b, ext);
@@ -52,11 +53,15 @@ int rj_log_append(int fd, long j, long long size, const char *sha) {
 
 int rj_log_read(const char *path, long a, long b, rj_rec *recs, rr_diag *d) {
     memset(recs, 0, (size_t)(b - a + 1) * sizeof *recs);
-    FILE *f = fopen(path, "r");
+    int ost = RR_EIO;
+    rr_diag ld;
+    rr_diag_clear(&ld);
+    FILE *f = rr_fopen_regular(path, &ost, &ld); /* a FIFO never blocks */
     if (!f) {
-        if (errno == ENOENT)
+        if (ost == RR_ENOTFOUND)
             return RR_OK;
-        rr_diag_set(d, path, 0, NULL, NULL, NULL, "cannot read: %s", strerror(errno));
+        if (d)
+            *d = ld;
         return RR_EIO;
     }
     char *line = NULL;
@@ -300,11 +305,9 @@ static int write_csv_cat(FILE *f, void *user) {
     for (int i = 0; i < c->n; i++) {
         char p[1400];
         rj_part_path(p, sizeof p, c->outdir, c->ps[i].a, c->ps[i].b, "csv");
-        FILE *in = fopen(p, "r");
-        if (!in) {
-            rr_diag_set(c->d, p, 0, NULL, NULL, NULL, "cannot read: %s", strerror(errno));
+        FILE *in = rr_fopen_regular(p, NULL, c->d); /* a FIFO never blocks */
+        if (!in)
             return RR_EIO;
-        }
         char *line = NULL;
         size_t cap = 0;
         int first = 1;
