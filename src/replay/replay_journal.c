@@ -385,6 +385,9 @@ int rj_assemble(const char *outdir, int verify, long own_first, const char *vide
         st = np > 250 ? RR_ERANGE : RR_ENOMEM;
         if (np > 250)
             rr_diag_set(d, outdir, 0, NULL, "at most 250 parts", NULL, NULL);
+        else /* a journal's count is data: name it */
+            rr_diag_set(d, outdir, 0, "count", NULL, NULL,
+                        "the journal says %ld frames: out of memory for their records", count);
         goto done;
     }
     /* every index once */
