@@ -42,6 +42,11 @@ rows=$(grep -vc '^#' "$tmp/j1/results.csv")
 grep -q '^index,input_hash,vehicle.ks_scale,speed_kmh,status,message,t_end_s,min_rcf,t_min_rcf_s,' \
     "$tmp/j1/results.csv" && ok "results.csv header with units" || bad "results.csv header"
 ls -R "$tmp/j1" | grep -q '\.tmp\.' && bad "temp files left behind"
+# --verbose: the threads' CPU inside the simulator on stderr; results.csv holds no timing
+run 0 "$RR" sweep "$tmp/grid.yaml" -o "$tmp/jv" --jobs 2 --quiet --verbose
+grep -Eq '^sweep grid: thread CPU inside rr_simulate [0-9.]+ s in 8 runs \([0-9.]+ ms per run\); in the cases .* in 8 cases' "$tmp/err" &&
+    ok "--verbose prints the simulation's thread CPU" || bad "--verbose: $(cat "$tmp/err")"
+same "$tmp/j1/results.csv" "$tmp/jv/results.csv" "--verbose: identical results.csv"
 
 # ---- an existing sweep directory is refused; --force recomputes
 run 2 "$RR" sweep "$tmp/grid.yaml" -o "$tmp/j1" --quiet
