@@ -141,13 +141,14 @@ rm "$tmp/far/journal/"*.log && mkfifo "$tmp/far/journal/part_000000-000003.log"
 check "frames --check with a FIFO journal log" 2 "$RR" frames "$tmp/far" --check
 expect_err "part_000000-000003.log: expected a regular file, got a FIFO"
 
-# a journal is data too: a frame count of 1e15 is refused naming it (it said only "out of memory")
+# a journal is data too: a frame count of 1e15 is refused naming it, before anything is allocated
+# (it said only "out of memory")
 if command -v python3 >/dev/null; then
     cp -r "$tmp/far" "$tmp/fj" && rm -f "$tmp/fj/journal/"*.log
     python3 -c 'import json,sys; p=sys.argv[1]; j=json.load(open(p)); j["render"]["count"]=10**15; json.dump(j,open(p,"w"))' \
         "$tmp/fj/journal/part_000000-000003.json"
     check "frames --check: a journal count of 1e15" 2 "$RR" frames "$tmp/fj" --check
-    expect_err "fj: count: the journal says 1000000000000000 frames: out of memory for their records"
+    expect_err "fj: count: the journal says 1000000000000000 frames, more than any render draws \(--max-frames is at most 2000000000\)"
 fi
 
 # budgets, checked before any work: the 1e12-second two-row trajectory is refused at once, and

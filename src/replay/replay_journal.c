@@ -20,6 +20,7 @@
 #include <unistd.h>
 
 #include "replay_internal.h"
+#include "rollreplay/rr_budget.h"
 #include "rollreplay/rr_io.h"
 #include "rollreplay/rr_parse.h"
 
@@ -377,6 +378,14 @@ int rj_assemble(const char *outdir, int verify, long own_first, const char *vide
         st = RR_EPARSE;
         goto done;
     }
+    if (count > rr_limit_get(RR_LIMIT_FRAMES)->hi) { /* a journal's count is data */
+        rr_diag_set(d, outdir, 0, "count", NULL, NULL,
+                    "the journal says %ld frames, more than any render draws (--max-frames is at "
+                    "most %ld)",
+                    count, rr_limit_get(RR_LIMIT_FRAMES)->hi);
+        st = RR_ERANGE;
+        goto done;
+    }
     res->count = count;
     res->parts = np;
     owner = calloc((size_t)count, 1);
@@ -385,7 +394,7 @@ int rj_assemble(const char *outdir, int verify, long own_first, const char *vide
         st = np > 250 ? RR_ERANGE : RR_ENOMEM;
         if (np > 250)
             rr_diag_set(d, outdir, 0, NULL, "at most 250 parts", NULL, NULL);
-        else /* a journal's count is data: name it */
+        else
             rr_diag_set(d, outdir, 0, "count", NULL, NULL,
                         "the journal says %ld frames: out of memory for their records", count);
         goto done;
