@@ -12,8 +12,8 @@
 #include "rollreplay/rr_sim.h"
 #include "sim_internal.h"
 
-int rr_rk4_step_k1(const rr_model *m, const rr_model_cache *c, const rr_steer *sr, rr_state *st,
-                   double h, const double k1[RR_NSTATE], double *swa_end) {
+int rr_rk4_step_k1(const rr_model *m, rr_model_cache *c, const rr_steer *sr, rr_state *st, double h,
+                   const double k1[RR_NSTATE], double *swa_end) {
     double k2[RR_NSTATE], k3[RR_NSTATE], k4[RR_NSTATE], y[RR_NSTATE];
     const double t = st->t;
     int rc;
@@ -71,10 +71,9 @@ static const double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -
 static const double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
                     e6 = 22.0 / 525, e7 = -1.0 / 40;
 
-int rr_dopri5_try(const rr_model *m, const rr_model_cache *c, const rr_steer *sr,
-                  const rr_state *st, double h, const double k1[RR_NSTATE], double rtol,
-                  double atol, double y_out[RR_NSTATE], double k7_out[RR_NSTATE],
-                  double *err_norm) {
+int rr_dopri5_try(const rr_model *m, rr_model_cache *c, const rr_steer *sr, const rr_state *st,
+                  double h, const double k1[RR_NSTATE], double rtol, double atol,
+                  double y_out[RR_NSTATE], double k7_out[RR_NSTATE], double *err_norm) {
     double k2[RR_NSTATE], k3[RR_NSTATE], k4[RR_NSTATE], k5[RR_NSTATE], k6[RR_NSTATE], y[RR_NSTATE];
     const double t = st->t;
     const double *s = st->s;

@@ -20,12 +20,19 @@ typedef struct rr_model_cache {
     rr_tyre_prep tyre[2];      /* prepared front and rear tyres (point into the model) */
     rr_tyre_axles_prep axles;  /* both, for the four wheels at once (points to tyre[]) */
     rr_segel_params segel;     /* the 3-DOF model's parameters (rr_segel_from_vehicle) */
+    /* The one member the derivative writes (hence the non-const cache on the derivative's
+     * path): the axle couples (J_1, J_3) of the run's last converged rr_solve_loads (frozen
+     * 9-DOF, 3-DOF), where the next solve starts (warm start). 0 from rr_model_cache_init (a
+     * cold start), so a cache belongs to one run on one thread; the run's derivatives come in a
+     * fixed order, so the same run gives the same bits. */
+    double loads_x[2];
 } rr_model_cache;
 void rr_model_cache_init(const rr_model *m, rr_model_cache *c);
 
-/* rr_derivs with the model's cache (same results). */
-int rr_derivs_cached(const rr_model *m, const rr_model_cache *c, const double s[RR_NSTATE],
-                     double swa, double ds[RR_NSTATE], rr_outputs *out);
+/* rr_derivs with the model's cache (the same results within rr_solve_loads' tolerance: it
+ * updates c->loads_x). */
+int rr_derivs_cached(const rr_model *m, rr_model_cache *c, const double s[RR_NSTATE], double swa,
+                     double ds[RR_NSTATE], rr_outputs *out);
 
 /* Shared by the 9-DOF and 3-DOF models (sim_wheel.c). */
 /* Solves the n x n SPD system A x = b in place by Cholesky: RR_OK, or RR_ENONFINITE if A is not
@@ -127,9 +134,13 @@ static inline void rr_link_couple(const rr_model *m, const rr_model_cache *c, do
  *     R(x) = x - G(S(x)) = 0,   dR/dx = I - dG/dS dS/dx,
  *     dS_a/dx_a = cos(delta_a) (dFy_a,r/dFz [Fz_a,r > 0] - dFy_a,l/dFz [Fz_a,l > 0]),
  *     dG_a/dx_b = (h [a = b] - (h - R0) mu_a / mtot) dS_b/dx_b / (2 t_a).
- * Newton's method from x = 0 on this 2x2 system, with dFy/dFz by the chain rule through the
- * Magic Formula (rr_tyre_eval_axles_dfz; a forward difference where it does not apply),
- * until both residuals are below RR_LOADS_RTOL of their axle's load (about 3 steps). The old
+ * Newton's method on this 2x2 system, from the run's previous converged x (warm start,
+ * rr_model_cache.loads_x; x = 0 at a run's first derivative), with dFy/dFz by the chain rule
+ * through the Magic Formula (rr_tyre_eval_axles_dfz; a forward difference where it does not
+ * apply) at the first evaluation; later steps keep that Jacobian (chord steps, evaluations
+ * without dFy/dFz) while each shrinks the residual a hundredfold, else it is taken afresh,
+ * until both residuals are below RR_LOADS_RTOL of their axle's load (in a run: one evaluation
+ * with dFy/dFz and 1.3-1.6 without, per derivative; cold: about 4 with). The old
  * four fixed-point iterations x <- G(S(x)) were not converged: their contraction factor
  * |dG/dS dS/dx| reaches 0.2-0.6 at large load transfer, and at the 4th iteration J still
  * changed by up to 1.1 %. The returned loads, forces and couples are those of the last
@@ -144,9 +155,11 @@ typedef struct rr_wheel_loads {
     int iters;                  /* tyre evaluations used */
     int converged;              /* 1 if the residuals met the tolerance */
 } rr_wheel_loads;
+/* x: the starting couples (J_1, J_3) in (the previous solve's for a warm start, {0, 0} cold),
+ * the converged ones out; left as they came if the solve did not converge to finite values. */
 int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, const double f0[4],
                    const double alpha[4], const double gamma[4], const double cd[4],
-                   const double sd[4], rr_wheel_loads *w);
+                   const double sd[4], double x[2], rr_wheel_loads *w);
 
 /* Copies the per-wheel steer, loads, forces, slip and camber into out and computes the LTR per
  * axle and whole from the loads (gap and lift flags are the model's to set). */
@@ -169,19 +182,19 @@ static inline int rr_all_finite(const double *x, int n) {
     return (z0 + z1) + (z2 + z3) == 0.0;
 }
 /* The 3-DOF Segel model's derivative (sim_segel3.c). */
-int rr_segel_derivs(const rr_model *m, const rr_model_cache *c, const double s[RR_NSTATE],
-                    double swa, double ds[RR_NSTATE], rr_outputs *out);
+int rr_segel_derivs(const rr_model *m, rr_model_cache *c, const double s[RR_NSTATE], double swa,
+                    double ds[RR_NSTATE], rr_outputs *out);
 
 /* RK4 step of size h from st, with k1 = f(t, s) already evaluated. All or nothing. swa_end, if
  * not NULL, receives the hand-wheel angle at the new st->t (the last stage's). */
-int rr_rk4_step_k1(const rr_model *m, const rr_model_cache *c, const rr_steer *sr, rr_state *st,
-                   double h, const double k1[RR_NSTATE], double *swa_end);
+int rr_rk4_step_k1(const rr_model *m, rr_model_cache *c, const rr_steer *sr, rr_state *st, double h,
+                   const double k1[RR_NSTATE], double *swa_end);
 
 /* One Dormand-Prince 5(4) trial step: y_out = 5th-order solution, k7_out = f(t+h, y_out) (the
  * next step's k1: FSAL), err_norm = RMS of the error estimate scaled by atol + rtol |y|. */
-int rr_dopri5_try(const rr_model *m, const rr_model_cache *c, const rr_steer *sr,
-                  const rr_state *st, double h, const double k1[RR_NSTATE], double rtol,
-                  double atol, double y_out[RR_NSTATE], double k7_out[RR_NSTATE], double *err_norm);
+int rr_dopri5_try(const rr_model *m, rr_model_cache *c, const rr_steer *sr, const rr_state *st,
+                  double h, const double k1[RR_NSTATE], double rtol, double atol,
+                  double y_out[RR_NSTATE], double k7_out[RR_NSTATE], double *err_norm);
 
 /* Fast atan, sin, cos, sin and cos together, tan (sim_tyre_mf.c): within a few ulp of libm,
  * deterministic; libm's value outside their fast range (|x| >= 2^60 for atan, >= 1e5 for the

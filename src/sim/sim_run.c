@@ -218,8 +218,8 @@ static int stop_nonfinite(rr_run_result *res, const rr_model *m, const rr_maneuv
 
 /* the derivative at a step end (outputs for the metrics and the record, and the next step's
  * first stage) */
-static int step_end(const rr_model *m, const rr_model_cache *mc, const rr_steer *sr,
-                    const rr_state *st, double k1[RR_NSTATE], rr_outputs *out) {
+static int step_end(const rr_model *m, rr_model_cache *mc, const rr_steer *sr, const rr_state *st,
+                    double k1[RR_NSTATE], rr_outputs *out) {
     return rr_derivs_cached(m, mc, st->s, rr_steer_eval(sr, st->t), k1, out);
 }
 

@@ -24,8 +24,8 @@
 
 /* State use: v is the lateral velocity of the ground point below the whole-vehicle CG, x, y the
  * path of that point; outputs report v at the sprung CG's ground point (v + c r), like 9-DOF. */
-int rr_segel_derivs(const rr_model *m, const rr_model_cache *mc, const double s[RR_NSTATE],
-                    double swa, double ds[RR_NSTATE], rr_outputs *out) {
+int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const double s[RR_NSTATE], double swa,
+                    double ds[RR_NSTATE], rr_outputs *out) {
     const rr_vehicle *veh = &m->veh;
     const rr_segel_params sp = mc->segel;
     const double u0 = m->u0, g = RR_G, hs = sp.hs, ms = sp.ms, c = sp.c;
@@ -84,7 +84,7 @@ int rr_segel_derivs(const rr_model *m, const rr_model_cache *mc, const double s[
         }
     }
     rr_wheel_loads wl;
-    rr_solve_loads(m, mc, veh->hra, f0, alpha, gam, cd, sd, &wl);
+    rr_solve_loads(m, mc, veh->hra, f0, alpha, gam, cd, sd, mc->loads_x, &wl);
     for (int i = 0; i < 4; i++) {
         fz[i] = wl.fz[i];
         fy[i] = wl.fy[i];

@@ -133,7 +133,7 @@ static inline void ldl_subst5(const ldl5 *F, double b[5]) {
 #define RR_ALWAYS_INLINE_ inline
 #endif
 /* The 9-DOF derivative; frozen is a constant in each of the two instances below. */
-static RR_ALWAYS_INLINE_ int derivs9_body(const rr_model *m, const rr_model_cache *c,
+static RR_ALWAYS_INLINE_ int derivs9_body(const rr_model *m, rr_model_cache *c,
                                           const double s[RR_NSTATE], double swa,
                                           double ds[RR_NSTATE], rr_outputs *out, const int frozen) {
     const rr_vehicle *veh = &m->veh;
@@ -276,7 +276,7 @@ static RR_ALWAYS_INLINE_ int derivs9_body(const rr_model *m, const rr_model_cach
         for (int i = 0; i < 4; i++)
             f0[i] = fs_body[i] + veh->mu[i] * g;
         rr_wheel_loads wl;
-        rr_solve_loads(m, c, h_rc, f0, alpha, gam, cd4, sd4, &wl);
+        rr_solve_loads(m, c, h_rc, f0, alpha, gam, cd4, sd4, c->loads_x, &wl);
         for (int i = 0; i < 4; i++) {
             fz[i] = wl.fz[i];
             fy[i] = wl.fy[i];
@@ -366,19 +366,18 @@ static RR_ALWAYS_INLINE_ int derivs9_body(const rr_model *m, const rr_model_cach
 #endif
 /* the two instances, each built for AVX2 where the CPU has it (IEEE double either way, no fma:
  * the same bits) */
-RR_CLONES_ static int derivs9_free(const rr_model *m, const rr_model_cache *c,
-                                   const double s[RR_NSTATE], double swa, double ds[RR_NSTATE],
-                                   rr_outputs *out) {
+RR_CLONES_ static int derivs9_free(const rr_model *m, rr_model_cache *c, const double s[RR_NSTATE],
+                                   double swa, double ds[RR_NSTATE], rr_outputs *out) {
     return derivs9_body(m, c, s, swa, ds, out, 0);
 }
-RR_CLONES_ static int derivs9_frozen(const rr_model *m, const rr_model_cache *c,
+RR_CLONES_ static int derivs9_frozen(const rr_model *m, rr_model_cache *c,
                                      const double s[RR_NSTATE], double swa, double ds[RR_NSTATE],
                                      rr_outputs *out) {
     return derivs9_body(m, c, s, swa, ds, out, 1);
 }
 
-int rr_derivs_cached(const rr_model *m, const rr_model_cache *c, const double s[RR_NSTATE],
-                     double swa, double ds[RR_NSTATE], rr_outputs *out) {
+int rr_derivs_cached(const rr_model *m, rr_model_cache *c, const double s[RR_NSTATE], double swa,
+                     double ds[RR_NSTATE], rr_outputs *out) {
     if (!rr_all_finite(s, RR_NSTATE) || !isfinite(swa))
         return RR_ENONFINITE;
     if (m->opts.kind == RR_MODEL_3DOF)

@@ -108,18 +108,25 @@ static void tyre_forces4_dfz(const rr_model *m, const rr_model_cache *c, const d
 
 /* Tyre loads without wheel dynamics (frozen 9-DOF, 3-DOF): the derivation is in sim_internal.h.
  * Unknowns: the left wheels' couples x = (J_1, J_3) (J_2 = -J_1, J_4 = -J_3). Residual
- * R(x) = x - G(S(x)), Newton with the analytic Jacobian I - dG/dx. */
+ * R(x) = x - G(S(x)), Newton with the analytic Jacobian I - dG/dx. From a warm start (x_io:
+ * the run's previous solve) the first step already lands near the root, so the Jacobian of the
+ * first evaluation is kept for the next steps (a chord step: the same root, the same tolerance,
+ * a tyre evaluation without dFy/dFz), and refreshed only when a step fails to shrink the
+ * residual a hundredfold. */
 int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, const double f0[4],
                    const double alpha[4], const double gamma[4], const double cd[4],
-                   const double sd[4], rr_wheel_loads *w) {
+                   const double sd[4], double x_io[2], rr_wheel_loads *w) {
     const rr_vehicle *veh = &m->veh;
     const int couple = m->opts.load_path != RR_LOAD_PAPER;
-    double x[2] = {0.0, 0.0}, dfy[4], dmz[4];
+    double x[2] = {couple ? x_io[0] : 0.0, couple ? x_io[1] : 0.0}, dfy[4], dmz[4];
     /* the iteration stops when both residuals are below RR_LOADS_RTOL of their axle's load */
     const double tol[2] = {RR_LOADS_RTOL * (fabs(f0[0]) + fabs(f0[1])),
                            RR_LOADS_RTOL * (fabs(f0[2]) + fabs(f0[3]))};
     const double R0 = veh->tyre_radius, hm = h_rc - R0;
     const double mtot = c->mtot;
+    double jac[2][2] = {{1.0, 0.0}, {0.0, 1.0}}, det = 0.0;
+    double last = INFINITY; /* the previous residual, in tolerances */
+    int fresh = 1;          /* evaluate dFy/dFz (a Newton step) at this iteration */
     w->iters = 0;
     w->converged = !couple;
     for (int it = 0; it < RR_LOADS_MAXIT; it++) {
@@ -128,7 +135,7 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
             w->fz[i] = react > 0 ? react : 0.0;
         }
         w->iters++;
-        if (!couple) {
+        if (!couple || !fresh) {
             rr_tyre_forces4(m, c, alpha, gamma, w->fz, w->fy, w->mz);
         } else {
             tyre_forces4_dfz(m, c, alpha, gamma, w->fz, w->fy, w->mz, dfy, dmz);
@@ -145,26 +152,43 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
         w->res[1] = R[1];
         if (fabs(R[0]) <= tol[0] && fabs(R[1]) <= tol[1]) {
             w->converged = 1;
+            if (isfinite(x[0]) && isfinite(x[1])) { /* the next solve's start */
+                x_io[0] = x[0];
+                x_io[1] = x[1];
+            }
             break;
         }
-        /* s_a = dS_a/dx_a: the left load falls by dx, the right one rises (where loaded) */
-        double sa[2];
-        for (int a = 0; a < 2; a++) {
-            const int l = 2 * a, r = 2 * a + 1;
-            sa[a] = (w->fz[r] > 0 ? cd[r] * dfy[r] : 0.0) - (w->fz[l] > 0 ? cd[l] * dfy[l] : 0.0);
+        const double size = fmax(fabs(R[0]) / tol[0], fabs(R[1]) / tol[1]);
+        if (!fresh && !(size <= 1e-2 * last)) {
+            /* the kept Jacobian no longer contracts well: a fresh one at this x next */
+            fresh = 1;
+            last = INFINITY;
+            continue;
         }
-        /* G_a = (h S_a - (h - R0) mu_a (S_f + S_r) / mtot) / (2 t_a) */
-        double jac[2][2];
-        for (int a = 0; a < 2; a++) {
-            const double t2 = 2.0 * (a == 0 ? veh->tf : veh->tr);
-            const double k = hm * (veh->mu[2 * a] + veh->mu[2 * a + 1]) / mtot;
-            for (int b = 0; b < 2; b++)
-                jac[a][b] = (a == b ? 1.0 : 0.0) - ((a == b ? h_rc : 0.0) - k) * sa[b] / t2;
+        last = size;
+        if (fresh) {
+            /* s_a = dS_a/dx_a: the left load falls by dx, the right one rises (where loaded) */
+            double sa[2];
+            for (int a = 0; a < 2; a++) {
+                const int l = 2 * a, r = 2 * a + 1;
+                sa[a] =
+                    (w->fz[r] > 0 ? cd[r] * dfy[r] : 0.0) - (w->fz[l] > 0 ? cd[l] * dfy[l] : 0.0);
+            }
+            /* G_a = (h S_a - (h - R0) mu_a (S_f + S_r) / mtot) / (2 t_a) */
+            for (int a = 0; a < 2; a++) {
+                const double t2 = 2.0 * (a == 0 ? veh->tf : veh->tr);
+                const double k = hm * (veh->mu[2 * a] + veh->mu[2 * a + 1]) / mtot;
+                for (int b = 0; b < 2; b++)
+                    jac[a][b] = (a == b ? 1.0 : 0.0) - ((a == b ? h_rc : 0.0) - k) * sa[b] / t2;
+            }
+            det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
+            fresh = 0;
         }
-        const double det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
         if (!(fabs(det) > 1e-9) || !isfinite(det)) { /* no slope to follow: a fixed-point step */
             x[0] = w->J[0];
             x[1] = w->J[2];
+            fresh = 1;
+            last = INFINITY;
             continue;
         }
         x[0] -= (jac[1][1] * R[0] - jac[0][1] * R[1]) / det;
