@@ -565,7 +565,7 @@ static void test_axles(void) {
     const double slips[] = {0.0, -0.0, 1e-300, 0.013, -0.07, 0.21, -0.5, 0.9, 1.3, -2.0};
     const double fzs[5][2] = {
         {3800.0, 4400.0}, {0.0, 5000.0}, {2500.0, -1.0}, {0.0, 0.0}, {150.0, 11e3}};
-    long n = 0, same = 0, lean = 0;
+    long n = 0, same = 0, lean = 0, n_lanes = 0, n_wide = 0, same_lanes = 0;
     for (int a = 0; a < 3; a++)
         for (int b = 0; b < 3; b++) {
             rr_tyre_prep cf, cr;
@@ -589,11 +589,26 @@ static void test_axles(void) {
                         rr_tyre_eval_axle_prep(&cr, al[1], ga[1], fz + 2, VX, f2 + 2);
                         same += memcmp(f4, f2, sizeof f4) == 0;
                         n++;
+                        /* the four-lane path itself (fy, mz out), where it applies: slips of
+                         * 45-135 deg (tan with n = +-1) included */
+                        double fy4[4], mz4[4];
+                        if (rr_tyre_eval_axles_fy_mz(&ap, al, ga, fz, VX, fy4, mz4)) {
+                            int eq = 1;
+                            for (int k = 0; k < 4; k++)
+                                eq &= memcmp(&fy4[k], &f2[k].fy, sizeof fy4[k]) == 0 &&
+                                      memcmp(&mz4[k], &f2[k].mz, sizeof mz4[k]) == 0;
+                            n_lanes++;
+                            n_wide += fabs(al[0]) > 0.7854 || fabs(al[1]) > 0.7854;
+                            same_lanes += eq;
+                        }
                     }
         }
-    fprintf(stderr, "  four wheels vs two axle calls: %ld of %ld bit-identical (%ld lean pairs)\n",
-            same, n, lean);
+    fprintf(stderr,
+            "  four wheels vs two axle calls: %ld of %ld bit-identical (%ld lean pairs); the "
+            "four-lane path %ld of %ld (%ld with a slip beyond 45 deg)\n",
+            same, n, lean, same_lanes, n_lanes, n_wide);
     RR_CHECK(lean == 4 && n > 1000 && same == n);
+    RR_CHECK(n_lanes > 500 && n_wide > 200 && same_lanes == n_lanes);
 }
 
 /* rr_tyre_eval_axles_dfz: the forces are rr_tyre_eval_axles_prep's bits, and the chain-rule
@@ -609,7 +624,7 @@ static void test_axles_dfz(void) {
     rr_tyre_param_set(&var[1], "QDZ10", 0.3);
     rr_tyre_param_set(&var[1], "LMUY", 0.9);
     var[1].side = -1;
-    const double slips[] = {0.0, 0.013, -0.07, 0.21, -0.5};
+    const double slips[] = {0.0, 0.013, -0.07, 0.21, -0.5, 1.1, -2.2}; /* to 126 deg */
     const double loads[] = {600.0, 2500.0, 4000.0, 7000.0};
     long n = 0, same = 0;
     double worst = 0.0;
@@ -620,8 +635,8 @@ static void test_axles_dfz(void) {
             rr_tyre_prepare(&var[b], &cr);
             rr_tyre_axles_prep ap;
             rr_tyre_prepare_axles(&cf, &cr, &ap);
-            for (int i = 0; i < 5; i++)
-                for (int j = 0; j < 5; j++)
+            for (int i = 0; i < 7; i++)
+                for (int j = 0; j < 7; j++)
                     for (int l = 0; l < 4; l++) {
                         const double al[2] = {slips[i], -0.6 * slips[j]};
                         const double ga[2] = {0.1 * slips[j], -0.2 * slips[i]};
@@ -654,7 +669,7 @@ static void test_axles_dfz(void) {
             "  dF/dFz: %ld cases, forces bit-identical in %ld, largest relative gap to central "
             "differences %.2e\n",
             n, same, worst);
-    RR_CHECK(n > 300 && same == n);
+    RR_CHECK(n > 700 && same == n);
     RR_CHECK(worst < 1e-6);
 }
 

@@ -948,10 +948,20 @@ static RR_V4_INLINE v4d v4cos(v4d x, v4l *bad) {
     return v4sel(small, v4kcos(x), -v4ksin(r1));
 }
 
-/* tan_i in four lanes for |x| < pi/4 (ksin / kcos) */
+/* tan_i in four lanes for |x| < pi/4 (ksin / kcos) or n = +-1 (-kcos(r) / ksin(r), with the
+ * reduction of reduce_pio2_1 on |x|: for x < 0, r is exactly -r1 and (-c) / (-s) is c / s, the
+ * negation of x > 0's value, exactly). Slip angles of 45-135 deg (a spun-out vehicle). */
 static RR_V4_INLINE v4d v4tan(v4d x, v4l *bad) {
-    *bad |= ~(v4abs(x) < v4splat(RR_PIO4_));
-    return v4ksin(x) / v4kcos(x);
+    v4d a = v4abs(x);
+    v4l small = a < v4splat(RR_PIO4_);
+    if (v4all(small)) /* the usual case */
+        return v4ksin(x) / v4kcos(x);
+    v4d y = a * v4splat(TWO_OVER_PI);
+    v4l one = (y < v4splat(1.5)) & (y >= v4splat(0.5));
+    *bad |= ~(small | one);
+    v4d r1 = ((a - v4splat(RED_P1)) - v4splat(RED_P2)) - v4splat(RED_P3);
+    v4d t1 = -v4kcos(r1) / v4ksin(r1);
+    return v4sel(small, v4ksin(x) / v4kcos(x), v4sel(x < v4splat(0.0), -t1, t1));
 }
 
 static RR_V4_INLINE v4d v4sgn1(v4d x) {
@@ -1075,7 +1085,7 @@ static RR_V4_INLINE int axles_lean_body(const rr_tyre_axles_prep *ap, const doub
     v4l bad = {0, 0, 0, 0}; /* lanes outside the fast ranges: the scalar path (return 0) */
     const v4d tan_a = v4tan(v4pair(alpha[0], alpha[1]), &bad);
     const v4d sin_g = v4sin(v4pair(gamma[0], gamma[1]), &bad);
-    if (v4any(bad)) /* a slip beyond 45 deg (a spun-out vehicle): scalar, before any work */
+    if (v4any(bad)) /* a slip beyond 135 deg (a spun-out vehicle): scalar, before any work */
         return 0;
     const v4d ta = v4sel(axle_loaded, tan_a, v4splat(0.0));
     const v4d gs = v4sel(axle_loaded, sin_g, v4splat(0.0));
