@@ -1188,12 +1188,12 @@ static RR_V4_INLINE int axles_lean_body(const rr_tyre_axles_prep *ap, const doub
     if (fy_o) { /* the simulator's layout: two arrays */
         memcpy(fy_o, &fyo, sizeof fyo);
         memcpy(mz_o, &mzo, sizeof mzo);
-        return 1;
-    }
-    for (int k = 0; k < 4; k++) {
-        f[k].fx = 0.0;
-        f[k].fy = fyo[k];
-        f[k].mz = mzo[k];
+    } else if (f) { /* (the test keeps GCC's -Warray-bounds from seeing f = NULL inlined here) */
+        for (int k = 0; k < 4; k++) {
+            f[k].fx = 0.0;
+            f[k].fy = fyo[k];
+            f[k].mz = mzo[k];
+        }
     }
     return 1;
 }
