@@ -668,20 +668,25 @@ static void test_load_solve_residual(void) {
             }
             const double h = m.veh.hra + 0.01 * sin(0.9 * k);
             rr_wheel_loads w;
-            double x[2] = {0.0, 0.0}; /* a cold start */
-            RR_CHECK(rr_solve_loads(&m, &c, h, f0, al, ga, cd, sd, x, &w) == 1);
+            rr_loads_warm cold = {{{0}}, 0};
+            RR_CHECK(rr_solve_loads(&m, &c, h, f0, al, ga, cd, sd, &cold, &w) == 1);
+            const double *x = cold.x[0];
             const double e = loads_residual(&m, &c, h, f0, al, ga, cd, sd, w.fz, w.J);
             worst_new = fmax(worst_new, e);
-            /* x out: the converged couples */
-            RR_CHECK(fabs(x[0] - w.J[0]) == fabs(w.res[0]) &&
+            /* the converged couples pushed in front */
+            RR_CHECK(cold.n == 1 && fabs(x[0] - w.J[0]) == fabs(w.res[0]) &&
                      fabs(x[1] - w.J[2]) == fabs(w.res[1]));
             /* a warm start (the models' case: the run's previous solve) near the root, from
              * either side: the same tolerance, fewer evaluations */
             for (int side = -1; side <= 1; side += 2) {
-                double xw[2] = {x[0] * (1.0 + side * 1e-3) + side * 1.0,
-                                x[1] * (1.0 - side * 1e-3) - side * 1.0};
+                rr_loads_warm wm = {{{x[0] * (1.0 + side * 1e-3) + side * 1.0,
+                                      x[1] * (1.0 - side * 1e-3) - side * 1.0},
+                                     {x[0], x[1]},
+                                     {x[0] + side * 0.5, x[1] - side * 0.5}},
+                                    side < 0 ? 1 : 3}; /* the newest, or the extrapolation */
                 rr_wheel_loads ww;
-                RR_CHECK(rr_solve_loads(&m, &c, h, f0, al, ga, cd, sd, xw, &ww) == 1);
+                RR_CHECK(rr_solve_loads(&m, &c, h, f0, al, ga, cd, sd, &wm, &ww) == 1);
+                RR_CHECK(wm.n == (side < 0 ? 2 : 3));
                 worst_new =
                     fmax(worst_new, loads_residual(&m, &c, h, f0, al, ga, cd, sd, ww.fz, ww.J));
                 RR_CHECK(ww.iters <= w.iters);

@@ -6,6 +6,16 @@
 
 #include "rollreplay/rr_sim.h"
 
+/* The recent converged solves of rr_solve_loads in a run (frozen 9-DOF, 3-DOF): the next solve
+ * starts from x[0] + (x[1] - x[2]). In RK4's order of derivatives (step end, t + h/2, t + h/2,
+ * t + h, step end) every other one lies half a step later than the one before, and the change
+ * two solves back spans the same half step, so that start misses by O(h^2) instead of O(h);
+ * where it does not (DOPRI5's stages, split steps) it is still a start near the root. */
+typedef struct rr_loads_warm {
+    double x[3][2]; /* the last three converged couples (J_1, J_3), newest first */
+    int n;          /* how many are set: 0 a cold start (x = 0), 1-2 the newest */
+} rr_loads_warm;
+
 /* Model constants the derivative needs at every call, computed once per run by
  * rr_model_cache_init (rr_simulate, rr_step_rk4) and valid while the model is unchanged. */
 typedef struct rr_model_cache {
@@ -21,16 +31,15 @@ typedef struct rr_model_cache {
     rr_tyre_axles_prep axles;  /* both, for the four wheels at once (points to tyre[]) */
     rr_segel_params segel;     /* the 3-DOF model's parameters (rr_segel_from_vehicle) */
     /* The one member the derivative writes (hence the non-const cache on the derivative's
-     * path): the axle couples (J_1, J_3) of the run's last converged rr_solve_loads (frozen
-     * 9-DOF, 3-DOF), where the next solve starts (warm start). 0 from rr_model_cache_init (a
-     * cold start), so a cache belongs to one run on one thread; the run's derivatives come in a
-     * fixed order, so the same run gives the same bits. */
-    double loads_x[2];
+     * path): the run's recent load solves, where the next one starts (rr_loads_warm). Zero
+     * from rr_model_cache_init (a cold start), so a cache belongs to one run on one thread; the
+     * run's derivatives come in a fixed order, so the same run gives the same bits. */
+    rr_loads_warm loads;
 } rr_model_cache;
 void rr_model_cache_init(const rr_model *m, rr_model_cache *c);
 
 /* rr_derivs with the model's cache (the same results within rr_solve_loads' tolerance: it
- * updates c->loads_x). */
+ * updates c->loads). */
 int rr_derivs_cached(const rr_model *m, rr_model_cache *c, const double s[RR_NSTATE], double swa,
                      double ds[RR_NSTATE], rr_outputs *out);
 
@@ -135,9 +144,9 @@ static inline void rr_link_couple(const rr_model *m, const rr_model_cache *c, do
  *     dS_a/dx_a = cos(delta_a) (dFy_a,r/dFz [Fz_a,r > 0] - dFy_a,l/dFz [Fz_a,l > 0]),
  *     dG_a/dx_b = (h [a = b] - (h - R0) mu_a / mtot) dS_b/dx_b / (2 t_a).
  * Newton's method on this 2x2 system, from the run's previous converged x (warm start,
- * rr_model_cache.loads_x; x = 0 at a run's first derivative), with dFy/dFz by the chain rule
- * through the Magic Formula (rr_tyre_eval_axles_dfz; a forward difference where it does not
- * apply) at the first evaluation; later steps keep that Jacobian (chord steps, evaluations
+ * rr_model_cache.loads, rr_loads_warm; x = 0 at a run's first derivative), with dFy/dFz by the
+ * chain rule through the Magic Formula (rr_tyre_eval_axles_dfz; a forward difference where it does
+ * not apply) at the first evaluation; later steps keep that Jacobian (chord steps, evaluations
  * without dFy/dFz) while each shrinks the residual a hundredfold, else it is taken afresh,
  * until both residuals are below RR_LOADS_RTOL of their axle's load (in a run: one evaluation
  * with dFy/dFz and 1.3-1.6 without, per derivative; cold: about 4 with). The old
@@ -155,11 +164,11 @@ typedef struct rr_wheel_loads {
     int iters;                  /* tyre evaluations used */
     int converged;              /* 1 if the residuals met the tolerance */
 } rr_wheel_loads;
-/* x: the starting couples (J_1, J_3) in (the previous solve's for a warm start, {0, 0} cold),
- * the converged ones out; left as they came if the solve did not converge to finite values. */
+/* warm: the start (rr_loads_warm; NULL or n = 0: cold), the converged couples pushed in front
+ * (left as they came if the solve did not converge to finite values). */
 int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, const double f0[4],
                    const double alpha[4], const double gamma[4], const double cd[4],
-                   const double sd[4], double x[2], rr_wheel_loads *w);
+                   const double sd[4], rr_loads_warm *warm, rr_wheel_loads *w);
 
 /* Copies the per-wheel steer, loads, forces, slip and camber into out and computes the LTR per
  * axle and whole from the loads (gap and lift flags are the model's to set). */

@@ -84,7 +84,7 @@ int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const double s[RR_NST
         }
     }
     rr_wheel_loads wl;
-    rr_solve_loads(m, mc, veh->hra, f0, alpha, gam, cd, sd, mc->loads_x, &wl);
+    rr_solve_loads(m, mc, veh->hra, f0, alpha, gam, cd, sd, &mc->loads, &wl);
     for (int i = 0; i < 4; i++) {
         fz[i] = wl.fz[i];
         fy[i] = wl.fy[i];

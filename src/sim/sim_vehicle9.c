@@ -276,7 +276,7 @@ static RR_ALWAYS_INLINE_ int derivs9_body(const rr_model *m, rr_model_cache *c,
         for (int i = 0; i < 4; i++)
             f0[i] = fs_body[i] + veh->mu[i] * g;
         rr_wheel_loads wl;
-        rr_solve_loads(m, c, h_rc, f0, alpha, gam, cd4, sd4, c->loads_x, &wl);
+        rr_solve_loads(m, c, h_rc, f0, alpha, gam, cd4, sd4, &c->loads, &wl);
         for (int i = 0; i < 4; i++) {
             fz[i] = wl.fz[i];
             fy[i] = wl.fy[i];

@@ -108,17 +108,29 @@ static void tyre_forces4_dfz(const rr_model *m, const rr_model_cache *c, const d
 
 /* Tyre loads without wheel dynamics (frozen 9-DOF, 3-DOF): the derivation is in sim_internal.h.
  * Unknowns: the left wheels' couples x = (J_1, J_3) (J_2 = -J_1, J_4 = -J_3). Residual
- * R(x) = x - G(S(x)), Newton with the analytic Jacobian I - dG/dx. From a warm start (x_io:
- * the run's previous solve) the first step already lands near the root, so the Jacobian of the
- * first evaluation is kept for the next steps (a chord step: the same root, the same tolerance,
- * a tyre evaluation without dFy/dFz), and refreshed only when a step fails to shrink the
+ * R(x) = x - G(S(x)), Newton with the analytic Jacobian I - dG/dx. From a warm start (the
+ * run's previous solves, rr_loads_warm) the first step already lands near the root, so the Jacobian
+ * of the first evaluation is kept for the next steps (a chord step: the same root, the same
+ * tolerance, a tyre evaluation without dFy/dFz), and refreshed only when a step fails to shrink the
  * residual a hundredfold. */
 int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, const double f0[4],
                    const double alpha[4], const double gamma[4], const double cd[4],
-                   const double sd[4], double x_io[2], rr_wheel_loads *w) {
+                   const double sd[4], rr_loads_warm *warm, rr_wheel_loads *w) {
     const rr_vehicle *veh = &m->veh;
     const int couple = m->opts.load_path != RR_LOAD_PAPER;
-    double x[2] = {couple ? x_io[0] : 0.0, couple ? x_io[1] : 0.0}, dfy[4], dmz[4];
+    double x[2] = {0.0, 0.0}, dfy[4], dmz[4];
+    if (couple && warm && warm->n > 0) {
+        x[0] = warm->x[0][0];
+        x[1] = warm->x[0][1];
+        if (warm->n >= 3) { /* the newest plus the change two solves back */
+            const double p0 = x[0] + (warm->x[1][0] - warm->x[2][0]);
+            const double p1 = x[1] + (warm->x[1][1] - warm->x[2][1]);
+            if (isfinite(p0) && isfinite(p1)) {
+                x[0] = p0;
+                x[1] = p1;
+            }
+        }
+    }
     /* the iteration stops when both residuals are below RR_LOADS_RTOL of their axle's load */
     const double tol[2] = {RR_LOADS_RTOL * (fabs(f0[0]) + fabs(f0[1])),
                            RR_LOADS_RTOL * (fabs(f0[2]) + fabs(f0[3]))};
@@ -152,9 +164,11 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
         w->res[1] = R[1];
         if (fabs(R[0]) <= tol[0] && fabs(R[1]) <= tol[1]) {
             w->converged = 1;
-            if (isfinite(x[0]) && isfinite(x[1])) { /* the next solve's start */
-                x_io[0] = x[0];
-                x_io[1] = x[1];
+            if (warm && isfinite(x[0]) && isfinite(x[1])) { /* for the next solve's start */
+                memmove(warm->x[1], warm->x[0], 2 * sizeof warm->x[0]);
+                warm->x[0][0] = x[0];
+                warm->x[0][1] = x[1];
+                warm->n += warm->n < 3;
             }
             break;
         }
