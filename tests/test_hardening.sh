@@ -114,6 +114,11 @@ expect_err "inf_roll.csv:4: ay_mps2: expected a finite number, got \"inf\": colu
 printf 't_s,phi_rad,ay_mps2\n0,0,0\n0.1,nan,0.1\n0.2,nan,nan\n0.3,0.01,0.2\n' > "$tmp/nan.csv"
 check "nan in a trajectory: a warning" 0 "$RR" render "$tmp/nan.csv" -o "$tmp/nan" --size 64x48 --msaa 0
 expect_err "nan.csv: warning: not-a-number values \(nan\), drawn as 0 \(at rest\): phi at t = 0.1..0.2 s \(2 rows\), ay at t = 0.2 s"
+# figures draw them as gaps and say so the same way (rr_traj_nan_report), for the plotted channels
+mkdir -p "$tmp/nanrun"
+printf 't_s,phi_rad,ay_mps2,r_radps,p_radps\n0,0,0,0,0\n0.1,nan,0.1,0,0\n0.2,nan,nan,0,0\n0.3,0.01,0.2,0,0\n' >"$tmp/nanrun/trajectory.csv"
+check "nan in a figure's run: a warning" 0 "$RR" figures "$tmp/nanrun" -o "$tmp/nanfig" --format png
+expect_err "figures: run .*nan.*: warning: not-a-number values \(nan\), drawn as gaps: phi at t = 0.1..0.2 s \(2 rows\), ay at t = 0.2 s"
 
 # finite but huge values (1e308 rad of roll, 1e308 m away): the HUD's tick loops ran for ever
 # (a hang that SIGTERM does not end: the frame never finishes); now the frames are drawn at once

@@ -278,6 +278,8 @@ typedef struct rr_plot_run {
     double t_spinout;      /* NAN if none (summary t_spinout_s, else first spun = 1) */
     double t_continuation; /* first row of the roll-plane continuation (phase), NAN if none */
     double rcf_static;     /* summary metrics.rcf_static, else NAN */
+    char nan_note[512];    /* the plotted channels' nan values in words (rr_traj_nan_report),
+                            * drawn as gaps; "" when none (figures warns with it) */
     int n_cycles;
     rr_cycle_stats cycles[RR_MAX_CYCLES];
     int cycles_source; /* 0 none, 1 summary.json, 2 recomputed from the trajectory */

@@ -215,6 +215,13 @@ int rr_traj_last_row(const rr_traj *tr, double t);
  * these rows; figures shade the rest. 0 for an empty trajectory. */
 int rr_traj_model_rows(const rr_traj *tr);
 
+/* The not-a-number values ("nan": the trajectory's "not defined here") of the given channels
+ * (all present ones when ch is NULL) over the model rows (rr_traj_model_rows: the roll-plane
+ * continuation writes nan by design), in words: "phi at t = 1.2 s, ay at t = 0..0.5 s (51 rows)",
+ * into out (cap bytes, truncated; "" when none). Returns the number of channels with nan. The one
+ * wording of the warnings of render and figures. */
+int rr_traj_nan_report(const rr_traj *tr, const int *ch, int nch, char *out, size_t cap);
+
 /* Samples every present channel at time t (linear interpolation, flags held from the earlier
  * sample; t clamped to the first/last row). Absent channels get NAN. Requires nrows >= 1 and the
  * t channel. */

@@ -496,8 +496,9 @@ int cmd_figures(int argc, char **argv) {
             goto out;
         }
         if (!quiet)
-            printf("rollreplay: figures: sweep %s: %d figures, %d files in %s (%.2f s)\n", pos[0],
-                   st.n_figures, st.n_files, outdir, st.seconds);
+            printf("rollreplay: figures: sweep %s: %d figure%s, %d file%s in %s (%.2f s)\n", pos[0],
+                   st.n_figures, st.n_figures == 1 ? "" : "s", st.n_files,
+                   st.n_files == 1 ? "" : "s", outdir, st.seconds);
         status = 0;
         goto out;
     }
@@ -514,6 +515,12 @@ int cmd_figures(int argc, char **argv) {
         rr_cli_error("figures", rc, &d);
         goto out;
     }
+    for (int i = 0; i < s->n_runs; i++)
+        if (s->run[i].nan_note[0])
+            fprintf(stderr,
+                    "rollreplay: figures: run %s (%s): warning: not-a-number values (nan), drawn "
+                    "as gaps: %s\n",
+                    s->run[i].id, s->run[i].traj_path, s->run[i].nan_note);
     rr_plot_stats st;
     rc = rr_plot_set_make(s, outdir, &st, &d);
     if (rc != RR_OK) {
@@ -521,8 +528,9 @@ int cmd_figures(int argc, char **argv) {
         goto out;
     }
     if (!quiet)
-        printf("rollreplay: figures: %d figures, %d files in %s (%.2f s)%s%s\n", st.n_figures,
-               st.n_files, outdir, st.seconds, s->report[0] ? "; report " : "", s->report);
+        printf("rollreplay: figures: %d figure%s, %d file%s in %s (%.2f s)%s%s\n", st.n_figures,
+               st.n_figures == 1 ? "" : "s", st.n_files, st.n_files == 1 ? "" : "s", outdir,
+               st.seconds, s->report[0] ? "; report " : "", s->report);
     status = 0;
 out:
     if (s)

@@ -236,6 +236,44 @@ int rr_traj_model_rows(const rr_traj *tr) {
     return tr->nrows;
 }
 
+int rr_traj_nan_report(const rr_traj *tr, const int *ch, int nch, char *out, size_t cap) {
+    RR_ASSERT(tr && out && cap > 0);
+    out[0] = '\0';
+    const int rows = rr_traj_model_rows(tr), n = ch ? nch : RR_TRAJ_NCH;
+    int found = 0;
+    size_t len = 0;
+    for (int k = 0; k < n; k++) {
+        const int c = ch ? ch[k] : k;
+        if (c < 0 || c >= RR_TRAJ_NCH || !tr->present[c] || !tr->col[c])
+            continue;
+        int first = -1, last = -1, cnt = 0;
+        for (int i = 0; i < rows; i++)
+            if (isnan(tr->col[c][i])) {
+                if (first < 0)
+                    first = i;
+                last = i;
+                cnt++;
+            }
+        if (!cnt)
+            continue;
+        const double *t = tr->present[RR_CH_t] ? tr->col[RR_CH_t] : NULL;
+        int w;
+        if (!t)
+            w = snprintf(out + len, cap - len, "%s%s (%d rows)", found ? ", " : "",
+                         rr_channel_name(c), cnt);
+        else if (first == last)
+            w = snprintf(out + len, cap - len, "%s%s at t = %.9g s", found ? ", " : "",
+                         rr_channel_name(c), t[first]);
+        else
+            w = snprintf(out + len, cap - len, "%s%s at t = %.9g..%.9g s (%d rows)",
+                         found ? ", " : "", rr_channel_name(c), t[first], t[last], cnt);
+        found++;
+        if (w > 0)
+            len += (size_t)w < cap - len ? (size_t)w : cap - len - 1;
+    }
+    return found;
+}
+
 int rr_traj_last_row(const rr_traj *tr, double t) {
     const double *ts = tr->col[RR_CH_t];
     int lo = 0, hi = tr->nrows - 1;

@@ -335,6 +335,13 @@ int rr_plot_set_load_runs(rr_plot_set *s, rr_diag *d) {
                 return RR_ENOTFOUND;
             }
         }
+        int plotted[RR_TRAJ_NCH], n_plotted = 0;
+        for (int ch = 0; ch < RR_TRAJ_NCH; ch++) {
+            int line = 0;
+            if (r->traj.present[ch] && channel_needed(s, i, ch, &line))
+                plotted[n_plotted++] = ch;
+        }
+        rr_traj_nan_report(&r->traj, plotted, n_plotted, r->nan_note, sizeof r->nan_note);
         read_summary(r);
         if (isnan(r->t_spinout) && r->traj.present[RR_CH_spun]) {
             for (int k = 0; k < r->traj.nrows; k++)

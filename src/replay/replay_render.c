@@ -249,32 +249,8 @@ int rr_replay_render(rr_traj *tr, const rr_replay_source *src, const rr_replay_o
          * channel with such values and the times, left out for the roll-plane continuation rows
          * (rr_traj_model_rows), where the simulator writes nan by design; such samples draw as 0
          * (docs/video.md). inf is refused by the reader. */
-        char nan_s[1024] = "";
-        int n_model = rr_traj_model_rows(tr), n_nan_ch = 0;
-        for (int k = 0; k < N_USED; k++) {
-            int c = used_channels[k], first = -1, last = -1, cnt = 0;
-            if (!tr->present[c] || !tr->col[c])
-                continue;
-            for (int i = 0; i < n_model; i++)
-                if (isnan(tr->col[c][i])) {
-                    if (first < 0)
-                        first = i;
-                    last = i;
-                    cnt++;
-                }
-            if (cnt) {
-                char item[160];
-                if (first == last)
-                    snprintf(item, sizeof item, "%s at t = %.9g s", rr_channel_name(c),
-                             tr->col[RR_CH_t][first]);
-                else
-                    snprintf(item, sizeof item, "%s at t = %.9g..%.9g s (%d rows)",
-                             rr_channel_name(c), tr->col[RR_CH_t][first], tr->col[RR_CH_t][last],
-                             cnt);
-                list_append(nan_s, sizeof nan_s, item);
-                n_nan_ch++;
-            }
-        }
+        char nan_s[1024];
+        int n_nan_ch = rr_traj_nan_report(tr, used_channels, N_USED, nan_s, sizeof nan_s);
         if (n_nan_ch)
             notice(o, "%s: warning: not-a-number values (nan), drawn as 0 (at rest): %s", label,
                    nan_s);
