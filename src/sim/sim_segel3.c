@@ -30,7 +30,15 @@ int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const double s[RR_NST
     const rr_segel_params sp = mc->segel;
     const double u0 = m->u0, g = RR_G, hs = sp.hs, ms = sp.ms, c = sp.c;
     const double v = s[RR_S_V], r = s[RR_S_R], phi = s[RR_S_PHI], p = s[RR_S_P];
-    const double sf = sin(phi), cf = cos(phi);
+    /* sines and cosines of roll, the front and rear steer angles and yaw, as the 9-DOF model
+     * takes them (rr_fast_sincos4, rr_fast_sincos: within a few ulp of libm, deterministic) */
+    double delta[4];
+    delta[0] = delta[1] = swa / veh->steer_ratio;
+    delta[2] = delta[3] = veh->c_delta_phi * phi;
+    double sn[4], cs[4], spsi, cpsi;
+    rr_fast_sincos4(phi, delta[0], delta[2], 0.0, sn, cs);
+    rr_fast_sincos(s[RR_S_PSI], &spsi, &cpsi);
+    const double sf = sn[0], cf = cs[0];
 
     /* sprung CG relative to the origin: (c, -hs sin phi, hra + hs cos phi) */
     const double rho_y = -hs * sf, rdy = -hs * cf * p, rdz = -hs * sf * p;
@@ -58,9 +66,7 @@ int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const double s[RR_NST
     /* wheel positions from the vehicle CG */
     const double xi[4] = {sp.a, sp.a, -sp.b, -sp.b};
     const double yi[4] = {veh->tf, -veh->tf, veh->tr, -veh->tr};
-    double delta[4], alpha[4], gam[4];
-    delta[0] = delta[1] = swa / veh->steer_ratio;
-    delta[2] = delta[3] = veh->c_delta_phi * phi;
+    double alpha[4], gam[4];
     for (int i = 0; i < 4; i++) {
         gam[i] = veh->c_gamma * phi;
         alpha[i] = rr_slip_angle(m, v, r, xi[i], yi[i], delta[i]);
@@ -72,8 +78,8 @@ int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const double s[RR_NST
     const double share[2] = {sp.k_roll_front_share, 1.0 - sp.k_roll_front_share};
     double cd[4], sd[4]; /* the steer angles' cosines and sines */
     for (int i = 0; i < 4; i++) {
-        cd[i] = cos(delta[i]);
-        sd[i] = sin(delta[i]);
+        cd[i] = cs[1 + (i >> 1)];
+        sd[i] = sn[1 + (i >> 1)];
     }
     for (int ax = 0; ax < 2; ax++) {
         double t = ax == 0 ? veh->tf : veh->tr;
@@ -126,9 +132,8 @@ int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const double s[RR_NST
     const double vd = f[0], pd = f[1], rd = f[2];
 
     memset(ds, 0, sizeof(double) * RR_NSTATE);
-    const double psi = s[RR_S_PSI];
-    ds[RR_S_X] = u0 * cos(psi) - v * sin(psi);
-    ds[RR_S_Y] = u0 * sin(psi) + v * cos(psi);
+    ds[RR_S_X] = u0 * cpsi - v * spsi;
+    ds[RR_S_Y] = u0 * spsi + v * cpsi;
     ds[RR_S_PSI] = r;
     ds[RR_S_V] = vd;
     ds[RR_S_R] = rd;
