@@ -214,7 +214,10 @@ void rr_state_init_static(const rr_model *m, rr_state *st);
 void rr_static_loads(const rr_model *m, double fz0[4]);
 
 /* Time derivative of the state for hand-wheel angle swa. Fills out (nullable) with the derived
- * quantities. Returns RR_OK or RR_ENONFINITE (ds then undefined). No allocation. */
+ * quantities. Returns RR_OK or RR_ENONFINITE (ds then undefined). No allocation. A function of
+ * its arguments: the frozen 9-DOF and 3-DOF tyre loads are solved from a cold start, whereas
+ * rr_simulate starts each solve from the run's previous ones, so the two agree within the
+ * solve's tolerance (1e-12 of the axle load), not bit for bit. */
 int rr_derivs(const rr_model *m, double t, const double s[RR_NSTATE], double swa,
               double ds[RR_NSTATE], rr_outputs *out);
 
@@ -245,7 +248,8 @@ double rr_sim_memory_estimate(const rr_sim_opts *o, long long *samples);
 int rr_sim_check_step(const rr_model *m, const rr_sim_opts *o, rr_diag *d);
 
 /* Advances st by h with classic RK4 at constant input over each stage's own time (the maneuver is
- * evaluated at every stage time). All or nothing: on RR_ENONFINITE st is unchanged. */
+ * evaluated at every stage time). All or nothing: on RR_ENONFINITE st is unchanged. Each call
+ * starts the frozen 9-DOF / 3-DOF load solve cold (see rr_derivs). */
 int rr_step_rk4(const rr_model *m, const rr_maneuver *man, rr_state *st, double h);
 
 /* ---------------------------------------------------------------- rollover states
