@@ -11,9 +11,14 @@
 
 static char dir_[512];
 static char path_[700];
+static pid_t owner_; /* the process that made dir_ */
 
+/* atexit: only in the process that made the directory. The mesh target's import child (a fork,
+ * render_mesh_child.c) inherits the handler; libFuzzer's crash path in that child (an assimp
+ * over-read under ASan, its artifact refused by the child's RLIMIT_FSIZE 0: SIGXFSZ) ended in
+ * exit() and removed the parent's directory, so the parent's next write failed. */
 static void cleanup(void) {
-    if (!dir_[0])
+    if (!dir_[0] || getpid() != owner_)
         return;
     char cmd[600];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir_);
@@ -30,6 +35,7 @@ const char *rr_fuzz_dir(void) {
         dir_[0] = '\0';
         return NULL;
     }
+    owner_ = getpid();
     atexit(cleanup);
     char p[700], q[800];
     snprintf(p, sizeof p, "%s/a/b/c", dir_);
