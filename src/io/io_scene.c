@@ -586,7 +586,12 @@ static void syntax_error_key(const char *text, size_t len, char *out, size_t n) 
             if ((t == FYET_SCALAR || t == FYET_ALIAS || container) && depth > 0 &&
                 is_map[depth - 1]) {
                 if (want_key[depth - 1] && t == FYET_SCALAR) {
-                    const char *k = fy_token_get_text0(ev->scalar.value);
+                    /* plain keys only: libfyaml 0.7.12 leaks the text buffer of a quoted
+                     * scalar it formats on this error path (fuzz input {, LSan);
+                     * rollreplay's keys are plain */
+                    const char *k = fy_token_scalar_style(ev->scalar.value) == FYSS_PLAIN
+                                        ? fy_token_get_text0(ev->scalar.value)
+                                        : NULL;
                     snprintf(key[depth - 1], sizeof key[0], "%s", k ? k : "");
                     want_key[depth - 1] = 0;
                     fy_parser_event_free(fyp, ev);
