@@ -2,7 +2,8 @@
 # Bounded libFuzzer runs of every target in tests/fuzz (issue 14): builds build-fuzz with clang
 # (RR_FUZZ=ON: ASan+UBSan, libraries instrumented for coverage), then runs each fuzzer for
 # SECONDS (default 25) from its seeds (the shipped and test files, tests/fuzz/seeds, the kept
-# regress files and the corpus grown by earlier runs in build-fuzz/corpus) with its dictionary.
+# regress files, the campaign corpus kept in tests/fuzz/corpus and the corpus grown by earlier runs
+# in build-fuzz/corpus) with its dictionary.
 # Prints execs, exec/s, coverage and corpus size per target. A crash, leak, timeout (a hang:
 # -timeout) or out-of-memory input is saved to build-fuzz/findings/<target>/ and makes the script
 # fail: copy it into tests/fuzz/regress/<target>/ with the fix, and ctest runs it from then on.
@@ -40,7 +41,7 @@ for t in "${targets[@]}"; do
   mkdir -p "$corpus" "$findings"
   seeds_var=seeds_$t
   dirs=("$corpus")
-  for s in ${!seeds_var} tests/fuzz/regress/$t; do
+  for s in ${!seeds_var} tests/fuzz/corpus/$t tests/fuzz/regress/$t; do
     [ -d "$s" ] && dirs+=("$s")
   done
   log=build-fuzz/fuzz_$t.log
