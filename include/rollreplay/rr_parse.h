@@ -52,6 +52,11 @@ FILE *rr_fopen_regular(const char *path, int *status, rr_diag *d);
  * "inf"), RR_ERANGE (overflow, or outside [lo, hi]). *out is written only on RR_OK. */
 int rr_parse_double(const char *s, double lo, double hi, double *out);
 
+/* 1 when s is a whole decimal number: [+-] digits [. digits] [e [+-] digits] (or .digits), and
+ * nothing else (no spaces, hex, inf, nan, 1_000, 1:20). The syntax rr_parse_double accepts, and
+ * the one YAML reads as the same number in a plain scalar (the scene loader's --set fast path). */
+int rr_parse_is_decimal(const char *s);
+
 /* Parses the whole of s as a base-10 integer (optional sign, digits only) in [lo, hi].
  * Returns RR_OK, RR_EPARSE or RR_ERANGE (overflow or outside the range). *out only on RR_OK. */
 int rr_parse_long(const char *s, long lo, long hi, long *out);

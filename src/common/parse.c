@@ -242,7 +242,7 @@ int rr_text_load(const char *path, size_t max_bytes, char **out, size_t *len, rr
 }
 
 /* strtod accepts hex floats, "inf", "nan" and leading space: take decimal syntax only */
-static int decimal_syntax(const char *s) {
+int rr_parse_is_decimal(const char *s) {
     const char *p = s;
     if (*p == '+' || *p == '-')
         p++;
@@ -290,7 +290,7 @@ static int nonfinite_word(const char *s) {
 int rr_parse_double(const char *s, double lo, double hi, double *out) {
     if (!s || !*s)
         return RR_EPARSE;
-    if (!decimal_syntax(s))
+    if (!rr_parse_is_decimal(s))
         return nonfinite_word(s) ? RR_ENONFINITE : RR_EPARSE;
     char *end = NULL;
     errno = 0;

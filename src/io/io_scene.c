@@ -770,34 +770,6 @@ static int flatten_file(ctx *c, const char *path, const char *prefix, size_t str
     return st;
 }
 
-/* 1 for a decimal number as YAML reads it as a plain scalar of the same text: [+-] digits
- * [. digits] [e [+-] digits] (or .digits); nothing else (no spaces, hex, .inf, 1_000, 1:20) */
-static int plain_number(const char *s) {
-    const char *p = s;
-    if (*p == '+' || *p == '-')
-        p++;
-    int digits = 0;
-    while (*p >= '0' && *p <= '9')
-        p++, digits++;
-    if (*p == '.') {
-        p++;
-        while (*p >= '0' && *p <= '9')
-            p++, digits++;
-    }
-    if (!digits)
-        return 0;
-    if (*p == 'e' || *p == 'E') {
-        p++;
-        if (*p == '+' || *p == '-')
-            p++;
-        if (!(*p >= '0' && *p <= '9'))
-            return 0;
-        while (*p >= '0' && *p <= '9')
-            p++;
-    }
-    return *p == '\0';
-}
-
 /* one --set key=value */
 static int flatten_override(ctx *c, const char *ov) {
     const char *eq = strchr(ov, '=');
@@ -815,7 +787,7 @@ static int flatten_override(ctx *c, const char *ov) {
         return st;
     }
     /* a decimal number for a leaf key: the plain scalar YAML would give, without parsing it */
-    if (plain_number(val)) {
+    if (rr_parse_is_decimal(val)) { /* YAML reads it as this number */
         int k = find_key(key);
         const char *sub = NULL;
         if (k < 0 && !strncmp(key, "tyre.scaling.", 13) && key[13]) {
