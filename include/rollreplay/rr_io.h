@@ -114,6 +114,9 @@ void rr_path_dirname(const char *path, char *buf, size_t n);
 int rr_mkdirs(const char *path, rr_diag *d);
 /* SHA-256 of a file as 64 hex chars (+NUL), used to name inputs in summaries. */
 int rr_file_sha256(const char *path, char hex[65], rr_diag *d);
+/* The lowercase hex text of a 32-byte SHA-256 digest (64 characters and a NUL): the one spelling
+ * of every hash the program writes (input hashes, journals, sweep.json). */
+void rr_sha256_hex(const unsigned char digest[32], char hex[65]);
 
 /* ---------------------------------------------------------------- locks */
 /* An advisory lock (flock) on a lock file, released by the kernel when the holder exits or is

@@ -375,11 +375,15 @@ int rr_file_sha256(const char *path, char hex[65], rr_diag *d) {
     }
     unsigned char dig[SHA256_DIGEST_SIZE];
     sha256_digest(&ctx, sizeof dig, dig);
+    rr_sha256_hex(dig, hex);
+    return RR_OK;
+}
+
+void rr_sha256_hex(const unsigned char digest[32], char hex[65]) {
     static const char hx[] = "0123456789abcdef";
-    for (int i = 0; i < SHA256_DIGEST_SIZE; i++) {
-        hex[2 * i] = hx[dig[i] >> 4];
-        hex[2 * i + 1] = hx[dig[i] & 15];
+    for (int i = 0; i < 32; i++) {
+        hex[2 * i] = hx[digest[i] >> 4];
+        hex[2 * i + 1] = hx[digest[i] & 15];
     }
     hex[64] = '\0';
-    return RR_OK;
 }

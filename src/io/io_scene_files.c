@@ -76,12 +76,7 @@ static void sha_hex(const char *text, size_t len, char hex[65]) {
     sha256_update(&h, len, (const uint8_t *)text);
     unsigned char dig[SHA256_DIGEST_SIZE];
     sha256_digest(&h, sizeof dig, dig);
-    static const char hx[] = "0123456789abcdef";
-    for (int i = 0; i < SHA256_DIGEST_SIZE; i++) {
-        hex[2 * i] = hx[dig[i] >> 4];
-        hex[2 * i + 1] = hx[dig[i] & 15];
-    }
-    hex[64] = '\0';
+    rr_sha256_hex(dig, hex);
 }
 
 /* keeps text (read from path) as e's bytes; the hash is of these bytes */

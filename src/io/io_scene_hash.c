@@ -92,11 +92,6 @@ int rr_scene_input_hash(const rr_scene *sc, const char *extra, char hex[65], rr_
         put(&h, extra);
     unsigned char dig[SHA256_DIGEST_SIZE];
     sha256_digest(&h, sizeof dig, dig);
-    static const char hx[] = "0123456789abcdef";
-    for (int i = 0; i < SHA256_DIGEST_SIZE; i++) {
-        hex[2 * i] = hx[dig[i] >> 4];
-        hex[2 * i + 1] = hx[dig[i] & 15];
-    }
-    hex[64] = '\0';
+    rr_sha256_hex(dig, hex);
     return RR_OK;
 }
