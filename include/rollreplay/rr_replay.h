@@ -318,7 +318,8 @@ typedef struct rr_replay_result {
     int n_keys;              /* key frames on the sheet */
     double draw_ms;          /* drawing (render + HUD) on the calling thread */
     double keys_ms;          /* the key-frame sheet */
-    double children_cpu_s;   /* CPU time of finished children (ffmpeg) */
+    double children_cpu_s;   /* CPU time of the children this render waited for (ffmpeg, the
+                              * mesh import), counted from its start */
     rr_replay_seq_stats seq; /* writer thread and video */
 } rr_replay_result;
 

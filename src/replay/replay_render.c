@@ -230,6 +230,9 @@ int rr_replay_render(rr_traj *tr, const rr_replay_source *src, const rr_replay_o
     memset(res, 0, sizeof *res);
     res->width = o->width;
     res->height = o->height;
+    /* the children's CPU is counted from here: a process that a shell exec'd into (bash -c
+     * 'build && rollreplay run ...') starts with the shell's earlier children in the total */
+    const double children_cpu0 = children_cpu_s();
     const char *label = src->traj_label;
     int st;
     if (o->video && (o->shard_count > 0 || o->frame_first >= 0 || o->frame_last >= 0)) {
@@ -554,7 +557,7 @@ int rr_replay_render(rr_traj *tr, const rr_replay_source *src, const rr_replay_o
     } else {
         res->json_path[0] = '\0';
     }
-    res->children_cpu_s = children_cpu_s();
+    res->children_cpu_s = children_cpu_s() - children_cpu0;
     st = RR_OK;
 done:
     rr_replay_seq_destroy(seq);
