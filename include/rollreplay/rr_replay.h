@@ -185,7 +185,7 @@ typedef struct rr_replay_seq rr_replay_seq;
 typedef struct rr_replay_seq_stats {
     double png_ms, video_ms; /* writer thread: PNG encoding, ffmpeg pipe */
     double writer_busy_ms;   /* writer thread inside its callback */
-    double video_finish_ms;  /* waiting for ffmpeg to finish the file */
+    double video_finish_ms;  /* waiting for ffmpeg to finish the file (after the key frames) */
     double wall_s;           /* open to finish */
 } rr_replay_seq_stats;
 
@@ -227,6 +227,10 @@ const char *rr_replay_seq_frame_dir(const rr_replay_seq *s);
 rr_image *rr_replay_seq_acquire(rr_replay_seq *s);
 /* Hands frame j to the writer. Returns RR_OK or the first write error (d filled). */
 int rr_replay_seq_submit(rr_replay_seq *s, long j, rr_diag *d);
+/* Waits for every frame to be written and ends the video's input, so that ffmpeg finishes the
+ * file while the caller draws what comes after the frames (the key frames). Returns RR_OK or
+ * the first write error (d filled). rr_replay_seq_finish does it when it has not been done. */
+int rr_replay_seq_end_frames(rr_replay_seq *s, rr_diag *d);
 /* Waits for every frame, finishes the video (renamed into place) and reports the progress
  * finish event. Returns RR_OK or the first error (d filled). */
 int rr_replay_seq_finish(rr_replay_seq *s, rr_replay_seq_stats *st, rr_diag *d);

@@ -50,7 +50,7 @@ typedef struct rr_video rr_video; /* opaque: the child process, its pipe, the RG
  * nothing is left on disk. Nullable: o (defaults), d. */
 int rr_video_open(rr_video **out, const char *path, int w, int h, const rr_video_opts *o,
                   rr_diag *d);
-/* Sends one frame (w x h as opened; RGBA, top row first; alpha is dropped). Returns RR_OK, or
+/* Sends one frame (w x h as opened; RGBA, top row first; alpha is ignored). Returns RR_OK, or
  * RR_EIO when ffmpeg has gone (its exit status and the end of its stderr are in d). No
  * allocation. Nullable: d. */
 int rr_video_write(rr_video *v, const rr_image *img, rr_diag *d);
@@ -59,6 +59,10 @@ int rr_video_write(rr_video *v, const rr_image *img, rr_diag *d);
  * final path is untouched and d holds ffmpeg's exit status and the end of its stderr. Frees v
  * either way. Returns RR_OK or RR_EIO. Nullable: v (RR_OK), d. */
 int rr_video_close(rr_video *v, rr_diag *d);
+/* Ends the input: ffmpeg sees the end of the frames and finishes the file (encoder delay, the
+ * index) while the caller does other work; rr_video_close then waits for it, or rr_video_abort
+ * stops it. No frame may be sent afterwards. Idempotent. Nullable: v. */
+void rr_video_end_input(rr_video *v);
 /* Stops ffmpeg (SIGTERM), removes the temp file and frees v. Nullable: v. */
 void rr_video_abort(rr_video *v);
 

@@ -23,7 +23,7 @@ static void usage(FILE *f) {
                "  --force             overwrite an existing --video FILE\n"
                "  --crf N             video quality (default 20; lower is better)\n"
                "  --codec NAME        ffmpeg encoder (default libx264 / libvpx-vp9 / gif)\n"
-               "  --preset NAME       x264 preset (default: ffmpeg's)\n"
+               "  --preset NAME       x264 preset (default veryfast)\n"
                "  --quiet             no summary line\n");
 }
 

@@ -48,7 +48,7 @@ static void usage(FILE *f) {
                "  --no-frames         with --video: no PNG frames\n"
                "  --crf N             video quality (default 20; lower is better)\n"
                "  --codec NAME        ffmpeg encoder (default libx264 / libvpx-vp9 / gif)\n"
-               "  --preset NAME       x264 preset (default: ffmpeg's)\n"
+               "  --preset NAME       x264 preset (default veryfast)\n"
                "  --png-level N       zlib level 0..9 (default 1)\n"
                "  --force             overwrite existing frames\n"
                "  --resume            finish an interrupted grid: keep the frames whose size and\n"

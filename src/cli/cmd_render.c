@@ -74,7 +74,7 @@ static void usage_options(FILE *f) {
             "  --no-frames         with --video: no PNG frames\n"
             "  --crf N             video quality (default 20; lower is better)\n"
             "  --codec NAME        ffmpeg encoder (default libx264 / libvpx-vp9 / gif)\n"
-            "  --preset NAME       x264 preset (default: ffmpeg's)\n"
+            "  --preset NAME       x264 preset (default veryfast)\n"
             "  --ghost RUN         draw another run's vehicle (trajectory.csv or its run\n"
             "                      directory) as a ghost\n"
             "  --main-label S      legend for this run (default: its model / scene)\n"

@@ -217,6 +217,34 @@ static int draw_key(double t, rr_image *img, void *user) {
     return rr_replay_painter_draw(user, t, img, NULL);
 }
 
+/* the contact sheet, drawn by the range that holds frame 0: each event at its time (none when
+ * key frames are off, the range starts later or no event happened) */
+static int key_sheet(const rr_replay_source *src, const rr_replay_opts *o, const rr_view *view,
+                     rr_replay_painter *painter, rr_keyframe *keys, int n_events, const char *label,
+                     double t0, double t1, long first, rr_replay_result *res, rr_diag *d) {
+    if (!(o->keyframes && first == 0 && n_events))
+        return RR_OK;
+    double tk = rr_clock_s();
+    rr_sheet_opts so;
+    rr_sheet_opts_default(&so);
+    char title[300];
+    const char *ml = rr_view_model_label(view->veh.model); /* "9-DOF", as the HUD */
+    snprintf(title, sizeof title, "%.200s  %.60s", view->veh.scene[0] ? view->veh.scene : label,
+             ml ? ml : "");
+    so.title = title;
+    so.t0 = t0;
+    so.t1 = t1;
+    snprintf(res->keyframes, sizeof res->keyframes, "%.1080s/keyframes.png", src->outdir);
+    int st = rr_keysheet_make(res->keyframes, view, o->width, o->height, draw_key, painter, &so,
+                              keys, &res->n_keys, d);
+    if (st)
+        return st;
+    if (!res->n_keys)
+        res->keyframes[0] = '\0';
+    res->keys_ms = 1e3 * (rr_clock_s() - tk);
+    return RR_OK;
+}
+
 /* ---------------------------------------------------------------- the replay */
 #define FAIL(w)                                                                                    \
     do {                                                                                           \
@@ -494,6 +522,19 @@ int rr_replay_render(rr_traj *tr, const rr_replay_source *src, const rr_replay_o
             FAIL("cannot write frames.csv");
     }
     if (!(o->stop && *o->stop)) {
+        /* every frame written and ffmpeg's input ended: it finishes the file (x264's delayed
+         * frames, the index) while the key frames are drawn */
+        st = rr_replay_seq_end_frames(seq, d);
+        if (st && !(o->stop && *o->stop))
+            FAIL("cannot write the frames");
+    }
+    if (!(o->stop && *o->stop)) {
+        rr_frames_csv *fc = fcsv;
+        fcsv = NULL;
+        if ((st = rr_frames_csv_close(fc, d)))
+            FAIL("cannot write frames.csv");
+        if ((st = key_sheet(src, o, &view, painter, keys, n_events, label, t0, t1, first, res, d)))
+            FAIL("cannot write the key frames");
         st = rr_replay_seq_finish(seq, &res->seq, d);
         if (st && !(o->stop && *o->stop))
             FAIL("cannot write the frames");
@@ -517,32 +558,6 @@ int rr_replay_render(rr_traj *tr, const rr_replay_source *src, const rr_replay_o
         goto done;
     }
     res->done = rr_replay_seq_done(seq);
-    {
-        rr_frames_csv *fc = fcsv;
-        fcsv = NULL;
-        if ((st = rr_frames_csv_close(fc, d)))
-            FAIL("cannot write frames.csv");
-    }
-    if (o->keyframes && first == 0 && n_events) {
-        /* the contact sheet (drawn by the range that holds frame 0): each event at its time */
-        double tk = rr_clock_s();
-        rr_sheet_opts so;
-        rr_sheet_opts_default(&so);
-        char title[300];
-        const char *ml = rr_view_model_label(view.veh.model); /* "9-DOF", as the HUD */
-        snprintf(title, sizeof title, "%.200s  %.60s", view.veh.scene[0] ? view.veh.scene : label,
-                 ml ? ml : "");
-        so.title = title;
-        so.t0 = t0;
-        so.t1 = t1;
-        snprintf(res->keyframes, sizeof res->keyframes, "%.1080s/keyframes.png", src->outdir);
-        if ((st = rr_keysheet_make(res->keyframes, &view, o->width, o->height, draw_key, painter,
-                                   &so, keys, &res->n_keys, d)))
-            FAIL("cannot write the key frames");
-        if (!res->n_keys)
-            res->keyframes[0] = '\0';
-        res->keys_ms = 1e3 * (rr_clock_s() - tk);
-    }
     /* the whole render: frames.csv and frames.json from the journal, as frames --check makes
      * them from shards (same bytes) */
     if (!res->partial) {

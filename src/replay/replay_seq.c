@@ -570,13 +570,21 @@ int rr_replay_seq_keep(rr_replay_seq *s, long j, rr_diag *d) {
     return st;
 }
 
-int rr_replay_seq_finish(rr_replay_seq *s, rr_replay_seq_stats *stats, rr_diag *d) {
+int rr_replay_seq_end_frames(rr_replay_seq *s, rr_diag *d) {
     int st = rr_frame_writer_flush(s->fw);
     if (st) {
         if (d)
             *d = s->sink.d;
         return st;
     }
+    rr_video_end_input(s->sink.video);
+    return RR_OK;
+}
+
+int rr_replay_seq_finish(rr_replay_seq *s, rr_replay_seq_stats *stats, rr_diag *d) {
+    int st = rr_replay_seq_end_frames(s, d);
+    if (st)
+        return st;
     double finish_ms = 0;
     if (s->sink.video) {
         /* ffmpeg finishes the file (encoder delay) and it is renamed into place */

@@ -1,4 +1,5 @@
-/* video_ffmpeg.c - the ffmpeg child process: raw RGB24 frames, top row first, on a Unix stream
+/* video_ffmpeg.c - the ffmpeg child process: raw RGBX frames (the image's RGBA bytes, alpha
+ * ignored: rgb0), top row first, on a Unix stream
  * socket as ffmpeg's stdin (send with MSG_NOSIGNAL: an ffmpeg that dies gives EPIPE, not a
  * SIGPIPE that would kill us), its stderr in an unlinked temp file that is read back on failure,
  * and the output in a temp file that we create (rr_wfile_open: O_EXCL|O_NOFOLLOW, random name)
@@ -6,7 +7,7 @@
  * place only when ffmpeg exits 0 (rr_wfile_commit).
  *
  * Command (H.264 case):
- *   ffmpeg -hide_banner -nostdin -loglevel error -f rawvideo -pix_fmt rgb24 -s WxH
+ *   ffmpeg -hide_banner -nostdin -loglevel error -f rawvideo -pix_fmt rgb0 -s WxH
  *          -framerate FPS -i pipe:0 -an -c:v libx264 -crf 20 -preset veryfast -threads 1
  *          -pix_fmt yuv420p -movflags +faststart -f mp4 -y TEMP
  * VP9 adds -b:v 0 (constant quality); GIF builds a palette (palettegen/paletteuse). */
@@ -39,7 +40,7 @@ struct rr_video {
     int errfd;        /* ffmpeg's stderr (unlinked temp file) */
     int w, h, ew, eh; /* frame size and the even size sent */
     rr_video_format fmt;
-    unsigned char *rgb; /* one even-sized RGB24 frame */
+    unsigned char *rgb; /* one even-sized RGBX frame, for images that cannot be sent as they are */
     long frames;
     double busy_ms;
     int broken;   /* ffmpeg has gone */
@@ -208,7 +209,7 @@ int rr_video_open(rr_video **out, const char *path, int w, int h, const rr_video
     v->eh = h + (h & 1);
     v->fmt = fmt;
     snprintf(v->path, sizeof v->path, "%s", path);
-    v->rgb = malloc((size_t)v->ew * (size_t)v->eh * 3);
+    v->rgb = malloc((size_t)v->ew * (size_t)v->eh * 4);
     if (!v->rgb) {
         free_video(v);
         return RR_ENOMEM;
@@ -232,8 +233,10 @@ int rr_video_open(rr_video **out, const char *path, int w, int h, const rr_video
     arg(a, "error");
     arg(a, "-f");
     arg(a, "rawvideo");
+    /* the image's own RGBA bytes, alpha ignored: the same video as RGB24 (md5-identical MP4
+     * and GIF, framemd5-identical WebM on the default clip) without repacking every pixel */
     arg(a, "-pix_fmt");
-    arg(a, "rgb24");
+    arg(a, "rgb0");
     arg(a, "-s");
     {
         char s[64];
@@ -390,19 +393,15 @@ fail:
     return st;
 }
 
-/* RGBA top-first -> RGB24, padded to even by repeating the last column and row */
-static void to_rgb(const rr_video *v, const rr_image *img, unsigned char *dst) {
-    size_t drow = (size_t)v->ew * 3;
+/* RGBA top-first into the even-sized buffer: rows packed, odd sizes padded by repeating the
+ * last column and row */
+static void to_even(const rr_video *v, const rr_image *img, unsigned char *dst) {
+    size_t drow = (size_t)v->ew * 4;
     for (int y = 0; y < v->h; y++) {
-        const unsigned char *s = img->rgba + (size_t)y * (size_t)img->stride;
         unsigned char *o = dst + (size_t)y * drow;
-        for (int x = 0; x < v->w; x++) {
-            o[3 * x] = s[4 * x];
-            o[3 * x + 1] = s[4 * x + 1];
-            o[3 * x + 2] = s[4 * x + 2];
-        }
+        memcpy(o, img->rgba + (size_t)y * (size_t)img->stride, (size_t)v->w * 4);
         if (v->ew != v->w)
-            memcpy(o + 3 * v->w, o + 3 * (v->w - 1), 3);
+            memcpy(o + 4 * (size_t)v->w, o + 4 * (size_t)(v->w - 1), 4);
     }
     if (v->eh != v->h)
         memcpy(dst + (size_t)v->h * drow, dst + (size_t)(v->h - 1) * drow, drow);
@@ -428,8 +427,12 @@ int rr_video_write(rr_video *v, const rr_image *img, rr_diag *d) {
     if (v->broken)
         return RR_EIO;
     double t0 = rr_clock_ms();
-    to_rgb(v, img, v->rgb);
-    if (send_all(v->sock, v->rgb, (size_t)v->ew * (size_t)v->eh * 3) != 0) {
+    const unsigned char *p = img->rgba; /* even-sized and packed: sent as it is */
+    if (v->ew != v->w || v->eh != v->h || img->stride != 4 * img->w) {
+        to_even(v, img, v->rgb);
+        p = v->rgb;
+    }
+    if (send_all(v->sock, p, (size_t)v->ew * (size_t)v->eh * 4) != 0) {
         /* ffmpeg closed its input: collect it and say why */
         v->broken = 1;
         close(v->sock);
@@ -446,15 +449,19 @@ int rr_video_write(rr_video *v, const rr_image *img, rr_diag *d) {
     return RR_OK;
 }
 
+void rr_video_end_input(rr_video *v) {
+    if (v && v->sock >= 0) {
+        close(v->sock);
+        v->sock = -1;
+    }
+}
+
 int rr_video_close(rr_video *v, rr_diag *d) {
     if (!v)
         return RR_OK;
     int st = RR_OK;
     double t0 = rr_clock_ms();
-    if (v->sock >= 0) {
-        close(v->sock);
-        v->sock = -1;
-    }
+    rr_video_end_input(v);
     int ws = 0;
     if (v->pid > 0) {
         if (wait_child(v->pid, &ws) != 0) {
