@@ -7,7 +7,8 @@
  * usage: bench_sim [runs] [tyre.tir] [free|frozen|3dof]   (run from the source root or set
  * RR_SOURCE_DIR). The model variant (default free: the 9-DOF with moving unsprung masses) is the
  * one the speed is measured on; frozen and 3dof solve their tyre loads by Newton's method
- * (rr_solve_loads) and print the same lines, to compare the cost per step. */
+ * (rr_solve_loads) and print the same lines, to compare the cost per step, and one on the solves:
+ * tyre evaluations, and how many solves ended after one Newton step without a second. */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -115,6 +116,11 @@ int main(int argc, char **argv) {
     printf("  %ld steps, %ld derivative evaluations, %.0f ns per evaluation\n", res->n_steps,
            res->n_derivs, 1e9 * best / (double)res->n_derivs);
     printf("  %.0f ns per step on the thread's CPU time\n", 1e9 * best_cpu / (double)res->n_steps);
+    if (res->n_load_solves > 0) /* frozen, 3dof: the load solves (rr_solve_loads) */
+        printf("  %ld load solves, %ld tyre evaluations (%ld beyond one per solve); %ld accepted "
+               "after one Newton step without evaluating its end\n",
+               res->n_load_solves, res->n_load_evals, res->n_load_evals - res->n_load_solves,
+               res->n_load_linear);
     printf("  trajectory fingerprint %016llx (%d rows)\n",
            (unsigned long long)traj_fingerprint(&tr), tr.nrows);
     free(res);

@@ -643,8 +643,8 @@ static double loads_residual(const rr_model *m, const rr_model_cache *c, double 
 }
 
 static void test_load_solve_residual(void) {
-    double worst_new = 0.0, best_old = INFINITY, worst_old = 0.0;
-    int n = 0, n_lift = 0, max_iters = 0;
+    double worst_new = 0.0, best_old = INFINITY, worst_old = 0.0, worst_linear = 0.0;
+    int n = 0, n_lift = 0, max_iters = 0, n_linear = 0, n_near = 0;
     for (int slip = 0; slip < 2; slip++) {
         rr_model m;
         make_model(&m, RR_MODEL_9DOF, 1, RR_LOAD_ROLL_AXIS);
@@ -668,7 +668,8 @@ static void test_load_solve_residual(void) {
             }
             const double h = m.veh.hra + 0.01 * sin(0.9 * k);
             rr_wheel_loads w;
-            rr_loads_warm cold = {{{0}}, 0};
+            rr_loads_warm cold;
+            memset(&cold, 0, sizeof cold);
             RR_CHECK(rr_solve_loads(&m, &c, h, f0, al, ga, cd, sd, &cold, &w) == 1);
             const double *x = cold.x[0];
             const double e = loads_residual(&m, &c, h, f0, al, ga, cd, sd, w.fz, w.J);
@@ -679,17 +680,40 @@ static void test_load_solve_residual(void) {
             /* a warm start (the models' case: the run's previous solve) near the root, from
              * either side: the same tolerance, fewer evaluations */
             for (int side = -1; side <= 1; side += 2) {
-                rr_loads_warm wm = {{{x[0] * (1.0 + side * 1e-3) + side * 1.0,
-                                      x[1] * (1.0 - side * 1e-3) - side * 1.0},
-                                     {x[0], x[1]},
-                                     {x[0] + side * 0.5, x[1] - side * 0.5}},
-                                    side < 0 ? 1 : 3}; /* the newest, or the extrapolation */
+                rr_loads_warm wm;
+                memset(&wm, 0, sizeof wm);
+                const double start[3][2] = {
+                    {x[0] * (1.0 + side * 1e-3) + side * 1.0, x[1] * (1.0 - side * 1e-3) - side},
+                    {x[0], x[1]},
+                    {x[0] + side * 0.5, x[1] - side * 0.5}};
+                memcpy(wm.x, start, sizeof start);
+                wm.n = side < 0 ? 1 : 3; /* the newest, or the extrapolation */
                 rr_wheel_loads ww;
                 RR_CHECK(rr_solve_loads(&m, &c, h, f0, al, ga, cd, sd, &wm, &ww) == 1);
-                RR_CHECK(wm.n == (side < 0 ? 2 : 3));
+                RR_CHECK(wm.n == (side < 0 ? 2 : 4));
                 worst_new =
                     fmax(worst_new, loads_residual(&m, &c, h, f0, al, ga, cd, sd, ww.fz, ww.J));
                 RR_CHECK(ww.iters <= w.iters);
+            }
+            /* a start as near as a run's (within 1e-3 N): one Newton step, its end accepted
+             * from the linearised forces without an evaluation there where the curvature bound
+             * allows (the paper slip: the chain-rule path), the residual still in tolerance */
+            for (int side = -1; side <= 1; side += 2) {
+                rr_loads_warm wm;
+                memset(&wm, 0, sizeof wm);
+                wm.x[0][0] = x[0] + side * 1e-3;
+                wm.x[0][1] = x[1] - side * 0.7e-3;
+                wm.n = 1;
+                wm.solves = 8; /* a run's: the one-step acceptance applies */
+                rr_wheel_loads ww;
+                RR_CHECK(rr_solve_loads(&m, &c, h, f0, al, ga, cd, sd, &wm, &ww) == 1);
+                const double el = loads_residual(&m, &c, h, f0, al, ga, cd, sd, ww.fz, ww.J);
+                worst_new = fmax(worst_new, el);
+                worst_linear = wm.linear ? fmax(worst_linear, el) : worst_linear;
+                n_linear += (int)wm.linear;
+                n_near += slip == 0;
+                RR_CHECK(wm.linear == 0 || (ww.iters == 1 && wm.kfy[0] > 0.0));
+                RR_CHECK(slip == 0 || wm.linear == 0); /* forward differences: never */
             }
             max_iters = w.iters > max_iters ? w.iters : max_iters;
             for (int i = 0; i < 4; i++)
@@ -714,9 +738,11 @@ static void test_load_solve_residual(void) {
     }
     fprintf(stderr,
             "  %d load solves (%d lifted wheels): residual <= %.2e of the axle load, at most %d "
-            "tyre evaluations; the 4-iteration fixed point: %.2e to %.2e\n",
-            n, n_lift, worst_new, max_iters, best_old, worst_old);
+            "tyre evaluations; the 4-iteration fixed point: %.2e to %.2e; %d of %d near starts "
+            "accepted after one step, residual <= %.2e\n",
+            n, n_lift, worst_new, max_iters, best_old, worst_old, n_linear, n_near, worst_linear);
     RR_CHECK(worst_new < 1e-12);
+    RR_CHECK(n_linear > n_near / 2); /* the paper slip's near starts: not where a wheel lifts */
     RR_CHECK(n_lift > 0);
     RR_CHECK(worst_old > 1e-6); /* what the solve replaced did not satisfy the equations */
 }

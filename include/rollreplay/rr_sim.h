@@ -378,6 +378,10 @@ typedef struct rr_run_result {
     double t_fail;            /* RR_ENONFINITE: the time of the failing state, else NAN */
     double s_fail[RR_NSTATE]; /* RR_ENONFINITE: that state */
     long n_steps, n_rejected, n_derivs;
+    /* the model's load solves without wheel dynamics (frozen 9-DOF, 3-DOF; 0 for the free
+     * 9-DOF): solves, the tyre evaluations they took, and those accepted after one Newton step
+     * without evaluating its end (sim_internal.h) */
+    long n_load_solves, n_load_evals, n_load_linear;
 } rr_run_result;
 
 /* Runs a simulation: inputs, step, metrics, record (sim_run.c). traj must be initialised; it is

@@ -6,14 +6,27 @@
 
 #include "rollreplay/rr_sim.h"
 
-/* The recent converged solves of rr_solve_loads in a run (frozen 9-DOF, 3-DOF): the next solve
- * starts from x[0] + (x[1] - x[2]). In RK4's order of derivatives (step end, t + h/2, t + h/2,
- * t + h, step end) every other one lies half a step later than the one before, and the change
- * two solves back spans the same half step, so that start misses by O(h^2) instead of O(h);
- * where it does not (DOPRI5's stages, split steps) it is still a start near the root. */
+/* The recent converged solves of rr_solve_loads in a run (frozen 9-DOF, 3-DOF), where the next
+ * solve starts (the derivation in the comment of rr_solve_loads below): with the integrator's
+ * solves per step p known, x[0] + 3 (x[p-1] - x[p]) - 3 (x[2p-1] - x[2p]) + (x[3p-1] - x[3p]);
+ * else x[0] + (x[1] - x[2]) (in RK4's order every other derivative lies half a step later than
+ * the one before, and the change two solves back spans the same half step). Where the order
+ * breaks (split steps, a countersteer's extra derivative) it is still a start near the root. */
+#define RR_LOADS_HIST 20
 typedef struct rr_loads_warm {
-    double x[3][2]; /* the last three converged couples (J_1, J_3), newest first */
-    int n;          /* how many are set: 0 a cold start (x = 0), 1-2 the newest */
+    double x[RR_LOADS_HIST][2]; /* the last converged couples (J_1, J_3), newest first */
+    int n;                      /* how many are set: 0 a cold start (x = 0) */
+    /* The integrator's solves per step, at most (RR_LOADS_HIST - 1) / 3; 0: unknown. With
+     * 3 period + 1 solves the start is the newest plus the change from the solve before,
+     * extrapolated quadratically over the last three steps. rr_simulate sets 4 for RK4 and 0
+     * for DOPRI5, whose adaptive steps (8 ms in the bench sine) change the stage increments too
+     * much: 6 gave 3.9 tyre evaluations per solve there, 0 gives 3.4. */
+    int period;
+    /* The curvature bound of each axle's tyre, K_a >= |d2Fy/dFz2| on the load band
+     * [kz_lo, kz_hi] (rr_solve_loads: the one-step acceptance), measured at the first solve that
+     * can use it (0: not yet; -1: none, the tyre is not on the chain-rule path). */
+    double kfy[2], kz_lo[2], kz_hi[2];
+    long solves, evals, linear; /* solves, tyre evaluations, solves accepted after one step */
 } rr_loads_warm;
 
 /* Model constants the derivative needs at every call, computed once per run by
@@ -148,12 +161,40 @@ static inline void rr_link_couple(const rr_model *m, const rr_model_cache *c, do
  * chain rule through the Magic Formula (rr_tyre_eval_axles_dfz; a forward difference where it does
  * not apply) at the first evaluation; later steps keep that Jacobian (chord steps, evaluations
  * without dFy/dFz) while each shrinks the residual a hundredfold, else it is taken afresh,
- * until both residuals are below RR_LOADS_RTOL of their axle's load (in a run: one evaluation
- * with dFy/dFz and 1.3-1.6 without, per derivative; cold: about 4 with). The old
- * four fixed-point iterations x <- G(S(x)) were not converged: their contraction factor
- * |dG/dS dS/dx| reaches 0.2-0.6 at large load transfer, and at the 4th iteration J still
- * changed by up to 1.1 %. The returned loads, forces and couples are those of the last
- * evaluation (J = G(S) there; Fz from the x it was evaluated at, |x - J| <= the tolerance). */
+ * until both residuals are below RR_LOADS_RTOL of their axle's load.
+ *
+ * The start. With the integrator's solves per step known (rr_loads_warm.period: RK4's 4), the start
+ * is the newest solve plus the change from the one before, extrapolated quadratically over the
+ * last three steps at the same stage: x_k ~ x_k-1 + 3 d_k-p - 3 d_k-2p + d_k-3p, d_j = x_j -
+ * x_j-1. Each d is one stage's increment, a smooth function of the step, so the start misses by
+ * O(h^3) in the step's scale: in the bench sine (frozen) 5e-8 N median, 1e-4 N at the 99th
+ * percentile, against 2e-3 and 4e-2 N for the former newest + (x_k-2 - x_k-3), which remains the
+ * start for other orders (and until 3 period + 1 solves are in).
+ *
+ * The one-step acceptance. After a Newton step dx from x0 with the chain-rule dFy/dFz of the
+ * evaluation at x0, the load of wheel i changes by dz_i = -+dx_a (exactly), and the forces at x1
+ * = x0 + dx are Fy_i(x0) + dFy_i/dFz dz_i + r_i with |r_i| <= K_a dz_i^2 / 2 (Taylor, K_a >=
+ * |d2Fy/dFz2| of axle a's tyre over the loads crossed). The step solves the linearised equations
+ * exactly, so with those linearised forces J = G(S_lin) = x1 and the true residual is
+ * R_a(x1) = -sum_b dG_a/dS_b (S_b - S_b,lin), hence
+ *     |R_a(x1)| <= (|h - k_a| e_a + |k_a| e_b) / (2 t_a),
+ *     e_b = (|cd_b,l| + |cd_b,r|) K_b dx_b^2 / 2,   k_a = (h - R0) mu_a / mtot.
+ * Where that bound is within the tolerance of both axles, x1 is accepted with the linearised forces
+ * (and Mz + dMz/dFz dz) without evaluating the tyres there; else the tyres are evaluated at x1 (the
+ * fallback) and the iteration goes on. K_a is measured once per run (loads_curvature in
+ * sim_wheel.c: twice the largest |d2Fy/dFz2| over a grid of loads 0.01-4 Fz0', slip angles and
+ * cambers; PacejkaBook_Defaults.tir: 7.6e-4 /N, the grid maximum 3.8e-4, an eight times finer
+ * grid's 3.95e-4); the acceptance needs both loads of a wheel in that band (or a lifted wheel that
+ * stays lifted) and the chain-rule path, so only lean MF 6.1 sets use it. In a run 1e-12 of a 7 kN
+ * axle load is 7e-9 N: steps up to ~1e-2 N pass. In the bench sine every solve takes one evaluation
+ * (frozen: 85 % accepted after one step, the rest already within the tolerance at the start); the
+ * residual re-evaluated at the accepted points was at most 0.14 of the tolerance (paper scenes and
+ * bench). Before: one evaluation with dFy/dFz and 1.03 without per solve, the second to check the
+ * residual. The four fixed-point iterations used before the Newton solve were not converged: their
+ * contraction factor |dG/dS dS/dx| reaches 0.2-0.6 at large load transfer, and at the 4th iteration
+ * J still changed by up to 1.1 %. The returned loads, forces and couples are those of the last
+ * evaluation, or of the accepted linearisation (J = G(S) there; Fz from the x it was evaluated
+ * at, |x - J| <= the tolerance). */
 #define RR_LOADS_RTOL 1e-12
 #define RR_LOADS_MAXIT 20
 typedef struct rr_wheel_loads {

@@ -256,6 +256,7 @@ int rr_simulate(const rr_model *m, const rr_maneuver *man, const rr_sim_opts *o,
 
     rr_model_cache mc; /* the model's constants, once per run */
     rr_model_cache_init(m, &mc);
+    mc.loads.period = o->integrator == RR_INT_RK4 ? 4 : 0; /* solves per step (rr_loads_warm) */
     rr_state st;
     rr_state_init_static(m, &st);
     rr_outputs out;
@@ -379,6 +380,9 @@ int rr_simulate(const rr_model *m, const rr_maneuver *man, const rr_sim_opts *o,
         }
     }
     res->t_end = res->t_model_end = st.t;
+    res->n_load_solves = mc.loads.solves;
+    res->n_load_evals = mc.loads.evals;
+    res->n_load_linear = mc.loads.linear;
     if (rolled) {
         mark_tipping(traj, res->metrics.t_tipping, res->metrics.t_rolled_over);
         if (m->opts.after_rollover == RR_AFTER_TIP)

@@ -79,9 +79,9 @@ int rr_chol_solve(int n, double A[5][5], double b[5]) {
 /* rr_tyre_forces4 and each wheel's dFy/dFz and dMz/dFz: by the chain rule in the four-lane path,
  * otherwise by a forward difference (step 1e-6 of the load: a relative error of about 1e-7,
  * which only slows Newton's last step by that factor; the root it converges to is the same). */
-static void tyre_forces4_dfz(const rr_model *m, const rr_model_cache *c, const double alpha[4],
-                             const double gamma[4], const double fz[4], double fy[4], double mz[4],
-                             double dfy[4], double dmz[4]) {
+static int tyre_forces4_dfz(const rr_model *m, const rr_model_cache *c, const double alpha[4],
+                            const double gamma[4], const double fz[4], double fy[4], double mz[4],
+                            double dfy[4], double dmz[4]) {
     if (alpha[0] == alpha[1] && gamma[0] == gamma[1] && alpha[2] == alpha[3] &&
         gamma[2] == gamma[3]) {
         const double al[2] = {alpha[0], alpha[2]}, ga[2] = {gamma[0], gamma[2]};
@@ -92,7 +92,7 @@ static void tyre_forces4_dfz(const rr_model *m, const rr_model_cache *c, const d
                 mz[i] = m->opts.aligning_moment ? f[i].mz : 0.0;
                 dmz[i] = m->opts.aligning_moment ? dmz[i] : 0.0;
             }
-            return;
+            return 1;
         }
     }
     rr_tyre_forces4(m, c, alpha, gamma, fz, fy, mz);
@@ -104,6 +104,53 @@ static void tyre_forces4_dfz(const rr_model *m, const rr_model_cache *c, const d
         dfy[i] = (fyp[i] - fy[i]) / (fp[i] - fz[i]);
         dmz[i] = (mzp[i] - mz[i]) / (fp[i] - fz[i]);
     }
+    return 0;
+}
+
+/* The curvature bound of rr_solve_loads' one-step acceptance (the derivation is in
+ * sim_internal.h): K_a = 2 max |d2Fy/dFz2| of axle a's tyre over a grid of loads (16, geometric,
+ * 0.01-4 Fz0'), slip angles (17, -89.4..89.4 deg; past 90 deg tan repeats) and cambers (7,
+ * -90..90 deg: every sin(gamma)), the second derivative a central difference of the chain-rule
+ * dFy/dFz (step 1e-4 Fz). The factor 2 covers what lies between the grid points: the grid's
+ * maximum for PacejkaBook_Defaults.tir is 3.82e-4 /N (at 2 Fz0', gamma -90 deg), a 64 x 65 x 9
+ * grid's 3.92e-4 and a 128 x 129 x 17 grid's 3.95e-4 (at gamma = 0 at most 1.3e-4). About
+ * 0.35 ms, once per run. -1 where the tyre is not on the chain-rule path. */
+static void loads_curvature(const rr_model *m, const rr_model_cache *c, rr_loads_warm *w) {
+    enum { NZ = 16, NA = 17, NG = 7 };
+    double kmax[2] = {0.0, 0.0};
+    for (int a = 0; a < 2; a++) {
+        w->kz_lo[a] = 0.01 * c->tyre[a].fz0p;
+        w->kz_hi[a] = 4.0 * c->tyre[a].fz0p;
+    }
+    for (int ig = 0; ig < NG; ig++) {
+        for (int ia = 0; ia < NA; ia++) {
+            const double g = -0.5 * RR_PI + RR_PI * ig / (NG - 1);
+            const double al = -1.56 + 3.12 * ia / (NA - 1);
+            const double alpha[2] = {al, al}, gamma[2] = {g, g};
+            for (int iz = 0; iz < NZ; iz += 2) { /* left and right wheel: two loads per call */
+                double z[4], dfy[2][4], dmz[4];
+                rr_tyre_force f[4];
+                for (int i = 0; i < 4; i++)
+                    z[i] = w->kz_lo[i >> 1] * pow(400.0, (iz + (i & 1)) / (double)(NZ - 1));
+                for (int sg = 0; sg < 2; sg++) {
+                    double fz[4];
+                    for (int i = 0; i < 4; i++)
+                        fz[i] = z[i] * (sg ? 1.0 + 1e-4 : 1.0 - 1e-4);
+                    if (!rr_tyre_eval_axles_dfz(&c->axles, alpha, gamma, fz, m->u0, f, dfy[sg],
+                                                dmz)) {
+                        w->kfy[0] = w->kfy[1] = -1.0;
+                        return;
+                    }
+                }
+                for (int i = 0; i < 4; i++) {
+                    const double k = fabs(dfy[1][i] - dfy[0][i]) / (2e-4 * z[i]);
+                    kmax[i >> 1] = k > kmax[i >> 1] ? k : kmax[i >> 1]; /* NaN: left out */
+                }
+            }
+        }
+    }
+    for (int a = 0; a < 2; a++)
+        w->kfy[a] = kmax[a] > 0.0 && isfinite(kmax[a]) ? 2.0 * kmax[a] : -1.0;
 }
 
 /* Tyre loads without wheel dynamics (frozen 9-DOF, 3-DOF): the derivation is in sim_internal.h.
@@ -113,6 +160,72 @@ static void tyre_forces4_dfz(const rr_model *m, const rr_model_cache *c, const d
  * of the first evaluation is kept for the next steps (a chord step: the same root, the same
  * tolerance, a tyre evaluation without dFy/dFz), and refreshed only when a step fails to shrink the
  * residual a hundredfold. */
+/* Pushes the converged couples x in front of the warm start. */
+static void warm_push(rr_loads_warm *warm, const double x[2]) {
+    if (warm && isfinite(x[0]) && isfinite(x[1])) {
+        memmove(warm->x[1], warm->x[0], (RR_LOADS_HIST - 1) * sizeof warm->x[0]);
+        warm->x[0][0] = x[0];
+        warm->x[0][1] = x[1];
+        warm->n += warm->n < RR_LOADS_HIST;
+    }
+}
+
+/* The one-step acceptance of rr_solve_loads (derivation in sim_internal.h): after a Newton step
+ * dx to x with the chain-rule dFy/dFz of the evaluation before it (w holds that evaluation), the
+ * loads at x and the forces linearised there, Fy + dFy/dFz dFz, leave a residual of at most
+ * sum_b |dG_a/dS_b| (|cd_b,l| + |cd_b,r|) K_b dx_b^2 / 2. If that is within tol for both axles,
+ * w becomes the solution at x (forces linearised, J = G(S) of them) and 1 is returned; else 0
+ * and w is left alone (the caller evaluates at x). Also 0 where a wheel's load leaves (0 or
+ * outside [kz_lo, kz_hi], where K holds) or changes sign over the step. */
+static int one_step(const rr_model *m, const rr_model_cache *c, double h_rc, const double f0[4],
+                    const double tol[2], const double dx[2], const double x[2], const double dfy[4],
+                    const double dmz[4], const double cd[4], const double sd[4],
+                    rr_loads_warm *warm, rr_wheel_loads *w) {
+    if (warm->kfy[0] == 0.0)
+        loads_curvature(m, c, warm);
+    if (!(warm->kfy[0] > 0.0 && warm->kfy[1] > 0.0))
+        return 0;
+    const rr_vehicle *veh = &m->veh;
+    double fz[4], dz[4], e[2];
+    for (int i = 0; i < 4; i++) {
+        const int a = i >> 1;
+        const double react = f0[i] - ((i & 1) ? -x[a] : x[a]);
+        fz[i] = react > 0 ? react : 0.0;
+        if (w->fz[i] > 0.0) { /* loaded before and after, inside the band of K */
+            if (!(fz[i] >= warm->kz_lo[a] && fz[i] <= warm->kz_hi[a] &&
+                  w->fz[i] >= warm->kz_lo[a] && w->fz[i] <= warm->kz_hi[a]))
+                return 0;
+        } else if (fz[i] > 0.0) { /* lifted before, loaded now */
+            return 0;
+        }
+        dz[i] = fz[i] - w->fz[i];
+    }
+    for (int b = 0; b < 2; b++) /* |S_b - S_b,lin| <= e_b */
+        e[b] = 0.5 * (fabs(cd[2 * b]) + fabs(cd[2 * b + 1])) * warm->kfy[b] * dx[b] * dx[b];
+    const double hm = h_rc - veh->tyre_radius, mtot = c->mtot;
+    for (int a = 0; a < 2; a++) {
+        const double t2 = 2.0 * (a == 0 ? veh->tf : veh->tr);
+        const double k = hm * (veh->mu[2 * a] + veh->mu[2 * a + 1]) / mtot;
+        const double bound = (fabs(h_rc - k) * e[a] + fabs(k) * e[1 - a]) / t2;
+        if (!(bound <= tol[a]))
+            return 0;
+    }
+    for (int i = 0; i < 4; i++) {
+        w->fz[i] = fz[i];
+        w->fy[i] += dfy[i] * dz[i];
+        w->mz[i] += dmz[i] * dz[i];
+        w->fy_sv[i] = w->fy[i] * cd[i];
+        w->fx_sv[i] = -w->fy[i] * sd[i];
+    }
+    rr_link_couple(m, c, h_rc, w->fy_sv, w->J);
+    w->res[0] = x[0] - w->J[0];
+    w->res[1] = x[1] - w->J[2];
+    w->converged = 1;
+    warm_push(warm, x);
+    warm->linear++;
+    return 1;
+}
+
 int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, const double f0[4],
                    const double alpha[4], const double gamma[4], const double cd[4],
                    const double sd[4], rr_loads_warm *warm, rr_wheel_loads *w) {
@@ -122,13 +235,22 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
     if (couple && warm && warm->n > 0) {
         x[0] = warm->x[0][0];
         x[1] = warm->x[0][1];
-        if (warm->n >= 3) { /* the newest plus the change two solves back */
-            const double p0 = x[0] + (warm->x[1][0] - warm->x[2][0]);
-            const double p1 = x[1] + (warm->x[1][1] - warm->x[2][1]);
-            if (isfinite(p0) && isfinite(p1)) {
-                x[0] = p0;
-                x[1] = p1;
-            }
+        const int p = warm->period;
+        double px[2] = {x[0], x[1]};
+        if (p > 0 && 3 * p < RR_LOADS_HIST && warm->n > 3 * p) {
+            /* the newest plus the change from the solve before at the same stage, extrapolated
+             * quadratically over the last three steps (a smooth function of the step) */
+            double(*h)[2] = warm->x;
+            for (int a = 0; a < 2; a++)
+                px[a] += 3.0 * (h[p - 1][a] - h[p][a]) - 3.0 * (h[2 * p - 1][a] - h[2 * p][a]) +
+                         (h[3 * p - 1][a] - h[3 * p][a]);
+        } else if (warm->n >= 3) { /* the newest plus the change two solves back */
+            for (int a = 0; a < 2; a++)
+                px[a] += warm->x[1][a] - warm->x[2][a];
+        }
+        if (isfinite(px[0]) && isfinite(px[1])) {
+            x[0] = px[0];
+            x[1] = px[1];
         }
     }
     /* the iteration stops when both residuals are below RR_LOADS_RTOL of their axle's load */
@@ -147,10 +269,11 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
             w->fz[i] = react > 0 ? react : 0.0;
         }
         w->iters++;
+        int chain = 0; /* dFy/dFz by the chain rule at this x (a Newton step may be accepted) */
         if (!couple || !fresh) {
             rr_tyre_forces4(m, c, alpha, gamma, w->fz, w->fy, w->mz);
         } else {
-            tyre_forces4_dfz(m, c, alpha, gamma, w->fz, w->fy, w->mz, dfy, dmz);
+            chain = tyre_forces4_dfz(m, c, alpha, gamma, w->fz, w->fy, w->mz, dfy, dmz);
         }
         for (int i = 0; i < 4; i++) {
             w->fy_sv[i] = w->fy[i] * cd[i];
@@ -164,12 +287,7 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
         w->res[1] = R[1];
         if (fabs(R[0]) <= tol[0] && fabs(R[1]) <= tol[1]) {
             w->converged = 1;
-            if (warm && isfinite(x[0]) && isfinite(x[1])) { /* for the next solve's start */
-                memmove(warm->x[1], warm->x[0], 2 * sizeof warm->x[0]);
-                warm->x[0][0] = x[0];
-                warm->x[0][1] = x[1];
-                warm->n += warm->n < 3;
-            }
+            warm_push(warm, x); /* for the next solve's start */
             break;
         }
         const double size = fmax(fabs(R[0]) / tol[0], fabs(R[1]) / tol[1]);
@@ -205,8 +323,17 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
             last = INFINITY;
             continue;
         }
-        x[0] -= (jac[1][1] * R[0] - jac[0][1] * R[1]) / det;
-        x[1] -= (jac[0][0] * R[1] - jac[1][0] * R[0]) / det;
+        const double dx[2] = {-(jac[1][1] * R[0] - jac[0][1] * R[1]) / det,
+                              -(jac[0][0] * R[1] - jac[1][0] * R[0]) / det};
+        x[0] += dx[0];
+        x[1] += dx[1];
+        if (chain && warm && warm->solves >= 8 &&
+            one_step(m, c, h_rc, f0, tol, dx, x, dfy, dmz, cd, sd, warm, w))
+            break; /* the step's linearisation is within the tolerance: no evaluation at x */
+    }
+    if (warm) {
+        warm->solves++;
+        warm->evals += w->iters;
     }
     return w->converged;
 }
