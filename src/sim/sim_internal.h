@@ -40,9 +40,10 @@ typedef struct rr_model_cache {
     double mtot;               /* ms + sum mu */
     double mu_sum, mu_x, mu_y; /* sum mu, sum mu x, sum mu y over the unsprung masses */
     double mu_izz;             /* sum mu (x^2 + y^2) + Izz_u: their yaw inertia about the origin */
-    rr_tyre_prep tyre[2];      /* prepared front and rear tyres (point into the model) */
-    rr_tyre_axles_prep axles;  /* both, for the four wheels at once (points to tyre[]) */
-    rr_segel_params segel;     /* the 3-DOF model's parameters (rr_segel_from_vehicle) */
+    double lc_it2[2], lc_mum[2]; /* rr_solve_loads: 1 / (2 t_a), (mu_a,l + mu_a,r) / mtot */
+    rr_tyre_prep tyre[2];        /* prepared front and rear tyres (point into the model) */
+    rr_tyre_axles_prep axles;    /* both, for the four wheels at once (points to tyre[]) */
+    rr_segel_params segel;       /* the 3-DOF model's parameters (rr_segel_from_vehicle) */
     /* The one member the derivative writes (hence the non-const cache on the derivative's
      * path): the run's recent load solves, where the next one starts (rr_loads_warm). Zero
      * from rr_model_cache_init (a cold start), so a cache belongs to one run on one thread; the

@@ -27,8 +27,8 @@
 int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const double s[RR_NSTATE], double swa,
                     double ds[RR_NSTATE], rr_outputs *out) {
     const rr_vehicle *veh = &m->veh;
-    const rr_segel_params sp = mc->segel;
-    const double u0 = m->u0, g = RR_G, hs = sp.hs, ms = sp.ms, c = sp.c;
+    const rr_segel_params *sp = &mc->segel;
+    const double u0 = m->u0, g = RR_G, hs = sp->hs, ms = sp->ms, c = sp->c;
     const double v = s[RR_S_V], r = s[RR_S_R], phi = s[RR_S_PHI], p = s[RR_S_P];
     /* sines and cosines of roll, the front and rear steer angles and yaw, as the 9-DOF model
      * takes them (rr_fast_sincos4, rr_fast_sincos: within a few ulp of libm, deterministic) */
@@ -46,36 +46,38 @@ int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const double s[RR_NST
     double Arem[3] = {0.0, hs * sf * p * p, -hs * cf * p * p};
     Arem[0] += -r * rdy - r * Vc[1];
     Arem[1] += r * Vc[0];
-    /* speeds (v, p, r) */
-    const double Vk[3][3] = {{0, 1, 0}, {0, -hs * cf, -hs * sf}, {-rho_y, c, 0}};
-    const double Wk[3][3] = {{0, 0, 0}, {1, 0, 0}, {0, sf, cf}};
+    /* speeds (v, p, r): the partial velocities of the sprung CG V_v = (0, 1, 0), V_p = (0,
+     * -hs cf, -hs sf), V_r = (-rho_y, c, 0) and angular velocities W_v = 0, W_p = (1, 0, 0),
+     * W_r = (0, sf, cf) (body axes), written out below for their nonzero components */
     const double om[3] = {p, r * sf, r * cf};
     const double arem[3] = {0.0, cf * p * r, -sf * p * r};
     /* Table A2 has no Iyy: a rolled body yawing also turns about its own y axis, so the 9-DOF
-     * vehicle's Iyy is used (it only matters at second order in phi) */
-    const double I[3][3] = {{sp.Ixx_s, 0, -sp.Ixz_s}, {0, veh->Iyy, 0}, {-sp.Ixz_s, 0, sp.Izz_s}};
-    double Iom[3], Iarem[3], gyro[3];
-    for (int a = 0; a < 3; a++) {
-        Iom[a] = I[a][0] * om[0] + I[a][1] * om[1] + I[a][2] * om[2];
-        Iarem[a] = I[a][0] * arem[0] + I[a][1] * arem[1] + I[a][2] * arem[2];
-    }
-    gyro[0] = om[1] * Iom[2] - om[2] * Iom[1];
-    gyro[1] = om[2] * Iom[0] - om[0] * Iom[2];
-    gyro[2] = om[0] * Iom[1] - om[1] * Iom[0];
+     * vehicle's Iyy is used (it only matters at second order in phi). I = [Ixx 0 -Ixz; 0 Iyy 0;
+     * -Ixz 0 Izz]. */
+    const double Ixx = sp->Ixx_s, Ixz = sp->Ixz_s, Izz = sp->Izz_s, Iyy = veh->Iyy;
+    const double Iom[3] = {Ixx * om[0] - Ixz * om[2], Iyy * om[1], -Ixz * om[0] + Izz * om[2]};
+    const double Iarem[3] = {-Ixz * arem[2], Iyy * arem[1], Izz * arem[2]};
+    const double gyro[3] = {om[1] * Iom[2] - om[2] * Iom[1], om[2] * Iom[0] - om[0] * Iom[2],
+                            om[0] * Iom[1] - om[1] * Iom[0]};
+    const double Vp1 = -hs * cf, Vp2 = -hs * sf, Vr0 = -rho_y;
 
     /* wheel positions from the vehicle CG */
-    const double xi[4] = {sp.a, sp.a, -sp.b, -sp.b};
+    const double xi[4] = {sp->a, sp->a, -sp->b, -sp->b};
     const double yi[4] = {veh->tf, -veh->tf, veh->tr, -veh->tr};
     double alpha[4], gam[4];
-    for (int i = 0; i < 4; i++) {
-        gam[i] = veh->c_gamma * phi;
-        alpha[i] = rr_slip_angle(m, v, r, xi[i], yi[i], delta[i]);
+    gam[0] = gam[1] = gam[2] = gam[3] = veh->c_gamma * phi;
+    if (m->opts.slip == RR_SLIP_PAPER) { /* eqs. 26-27 do not depend on y_i: one per axle */
+        alpha[0] = alpha[1] = rr_slip_angle(m, v, r, xi[0], yi[0], delta[0]);
+        alpha[2] = alpha[3] = rr_slip_angle(m, v, r, xi[2], yi[2], delta[2]);
+    } else {
+        for (int i = 0; i < 4; i++)
+            alpha[i] = rr_slip_angle(m, v, r, xi[i], yi[i], delta[i]);
     }
     /* tyre loads: static + elastic roll moment per axle + link couple, which depends on Fy(Fz):
      * solved by rr_solve_loads (the derivation is in sim_internal.h) */
-    double f0[4], fz[4], fy[4], mz[4], fy_sv[4], fx_sv[4];
-    const double mroll = sp.k_roll * phi + sp.c_roll * p;
-    const double share[2] = {sp.k_roll_front_share, 1.0 - sp.k_roll_front_share};
+    double f0[4];
+    const double mroll = sp->k_roll * phi + sp->c_roll * p;
+    const double share[2] = {sp->k_roll_front_share, 1.0 - sp->k_roll_front_share};
     double cd[4], sd[4]; /* the steer angles' cosines and sines */
     for (int i = 0; i < 4; i++) {
         cd[i] = cs[1 + (i >> 1)];
@@ -91,13 +93,7 @@ int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const double s[RR_NST
     }
     rr_wheel_loads wl;
     rr_solve_loads(m, mc, veh->hra, f0, alpha, gam, cd, sd, &mc->loads, &wl);
-    for (int i = 0; i < 4; i++) {
-        fz[i] = wl.fz[i];
-        fy[i] = wl.fy[i];
-        mz[i] = wl.mz[i];
-        fy_sv[i] = wl.fy_sv[i];
-        fx_sv[i] = wl.fx_sv[i];
-    }
+    const double *fz = wl.fz, *fy = wl.fy, *mz = wl.mz, *fy_sv = wl.fy_sv, *fx_sv = wl.fx_sv;
 
     double Q[3] = {0, 0, 0};
     Q[1] = ms * g * hs * sf - mroll;
@@ -105,30 +101,33 @@ int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const double s[RR_NST
         Q[0] += fy_sv[i];
         Q[2] += xi[i] * fy_sv[i] - yi[i] * fx_sv[i] + mz[i];
     }
-    double M[5][5] = {{0}}, f[5] = {0};
-    for (int k = 0; k < 3; k++) {
-        for (int l = 0; l <= k; l++) {
-            double mv = ms * (Vk[k][0] * Vk[l][0] + Vk[k][1] * Vk[l][1] + Vk[k][2] * Vk[l][2]);
-            double iw = 0.0;
-            for (int a = 0; a < 3; a++)
-                iw += Wk[k][a] * (I[a][0] * Wk[l][0] + I[a][1] * Wk[l][1] + I[a][2] * Wk[l][2]);
-            M[k][l] = M[l][k] = mv + iw;
-        }
-        f[k] = Q[k] - ms * (Vk[k][0] * Arem[0] + Vk[k][1] * Arem[1] + Vk[k][2] * Arem[2]) -
-               (Wk[k][0] * (Iarem[0] + gyro[0]) + Wk[k][1] * (Iarem[1] + gyro[1]) +
-                Wk[k][2] * (Iarem[2] + gyro[2]));
-    }
-    /* non-rolling mass at x = -e: lateral and yaw, own yaw inertia Izz_u */
-    const double mu = sp.mu, e = sp.e;
-    M[0][0] += mu;
-    M[0][2] += -mu * e;
-    M[2][0] += -mu * e;
-    M[2][2] += mu * e * e + sp.Izz_u;
-    f[0] -= mu * r * u0;
-    f[2] -= mu * (-e) * r * u0;
-    int rc = rr_chol_solve(3, M, f);
-    if (rc != RR_OK)
-        return rc;
+    /* Kane: M[k][l] = ms V_k.V_l + W_k.I W_l (plus the non-rolling mass at x = -e, lateral and
+     * yaw, own yaw inertia Izz_u), f[k] = Q[k] - ms V_k.Arem - W_k.(I arem + om x I om) */
+    const double mu = sp->mu, e = sp->e;
+    const double M00 = ms + mu, M10 = ms * Vp1, M11 = ms * (Vp1 * Vp1 + Vp2 * Vp2) + Ixx;
+    const double M20 = ms * c - mu * e, M21 = ms * (c * Vp1) - Ixz * cf;
+    const double M22 =
+        ms * (Vr0 * Vr0 + c * c) + (sf * Iyy * sf + cf * Izz * cf) + (mu * e * e + sp->Izz_u);
+    double f[3];
+    f[0] = Q[0] - ms * Arem[1] - mu * r * u0;
+    f[1] = Q[1] - ms * (Vp1 * Arem[1] + Vp2 * Arem[2]) - (Iarem[0] + gyro[0]);
+    f[2] = Q[2] - ms * (Vr0 * Arem[0] + c * Arem[1]) -
+           (sf * (Iarem[1] + gyro[1]) + cf * (Iarem[2] + gyro[2])) + mu * e * r * u0;
+    /* the 3 x 3 SPD solve by LDL^T, written out (three divisions, no roots) */
+    if (!(M00 > 0))
+        return RR_ENONFINITE;
+    const double i0 = 1.0 / M00, l10 = M10 * i0, l20 = M20 * i0;
+    const double d1 = M11 - l10 * M10;
+    if (!(d1 > 0))
+        return RR_ENONFINITE;
+    const double i1 = 1.0 / d1, u21 = M21 - l20 * M10, l21 = u21 * i1;
+    const double d2 = M22 - l20 * M20 - l21 * u21;
+    if (!(d2 > 0))
+        return RR_ENONFINITE;
+    const double z1 = f[1] - l10 * f[0], z2 = f[2] - l20 * f[0] - l21 * z1;
+    f[2] = z2 / d2;
+    f[1] = z1 * i1 - l21 * f[2];
+    f[0] = f[0] * i0 - l10 * f[1] - l20 * f[2];
     const double vd = f[0], pd = f[1], rd = f[2];
 
     memset(ds, 0, sizeof(double) * RR_NSTATE);
@@ -142,10 +141,7 @@ int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const double s[RR_NST
     if (!rr_all_finite(ds, RR_NSTATE))
         return RR_ENONFINITE;
     if (out) {
-        const double ud[3] = {vd, pd, rd};
-        double ay = Arem[1];
-        for (int k = 0; k < 3; k++)
-            ay += Vk[k][1] * ud[k];
+        const double ay = Arem[1] + vd + Vp1 * pd + c * rd; /* Arem_y + sum_k V_k,y du_k/dt */
         out->swa = swa;
         out->ay = ay;
         out->phidd = pd;

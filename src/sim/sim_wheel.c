@@ -37,6 +37,10 @@ void rr_model_cache_init(const rr_model *m, rr_model_cache *c) {
         c->fz0_kt[i] = c->fz0[i] / veh->kt;
         c->mtot += veh->mu[i];
     }
+    for (int a = 0; a < 2; a++) { /* rr_solve_loads' couple coefficients */
+        c->lc_it2[a] = 1.0 / (2.0 * (a == 0 ? veh->tf : veh->tr));
+        c->lc_mum[a] = (veh->mu[2 * a] + veh->mu[2 * a + 1]) / c->mtot;
+    }
     rr_tyre_prepare(&veh->tyre[0], &c->tyre[0]);
     rr_tyre_prepare(&veh->tyre[1], &c->tyre[1]);
     rr_tyre_prepare_axles(&c->tyre[0], &c->tyre[1], &c->axles);
@@ -170,22 +174,32 @@ static void warm_push(rr_loads_warm *warm, const double x[2]) {
     }
 }
 
+/* The couples of the load solve from the vehicle-axes forces: J_l = G_a = sum_b g[a][b] S_b,
+ * J_r = -G_a, S_b = fy_sv,l + fy_sv,r (rr_link_couple's G, linear in S, with its coefficients
+ * taken once per solve: g[a][b] = ([a = b] h - (h - R0) mu_a / mtot) / (2 t_a)). */
+static inline void solve_couple(const double g[2][2], const double fy_sv[4], double J[4]) {
+    const double S0 = fy_sv[0] + fy_sv[1], S1 = fy_sv[2] + fy_sv[3];
+    J[0] = g[0][0] * S0 + g[0][1] * S1;
+    J[1] = -J[0];
+    J[2] = g[1][0] * S0 + g[1][1] * S1;
+    J[3] = -J[2];
+}
+
 /* The one-step acceptance of rr_solve_loads (derivation in sim_internal.h): after a Newton step
  * dx to x with the chain-rule dFy/dFz of the evaluation before it (w holds that evaluation), the
  * loads at x and the forces linearised there, Fy + dFy/dFz dFz, leave a residual of at most
- * sum_b |dG_a/dS_b| (|cd_b,l| + |cd_b,r|) K_b dx_b^2 / 2. If that is within tol for both axles,
- * w becomes the solution at x (forces linearised, J = G(S) of them) and 1 is returned; else 0
- * and w is left alone (the caller evaluates at x). Also 0 where a wheel's load leaves (0 or
- * outside [kz_lo, kz_hi], where K holds) or changes sign over the step. */
-static int one_step(const rr_model *m, const rr_model_cache *c, double h_rc, const double f0[4],
-                    const double tol[2], const double dx[2], const double x[2], const double dfy[4],
-                    const double dmz[4], const double cd[4], const double sd[4],
-                    rr_loads_warm *warm, rr_wheel_loads *w) {
+ * sum_b |g[a][b]| (|cd_b,l| + |cd_b,r|) K_b dx_b^2 / 2 (g = dG/dS). If that is within tol for both
+ * axles, w becomes the solution at x (forces linearised, J = G(S) of them) and 1 is returned;
+ * else 0 and w is left alone (the caller evaluates at x). Also 0 where a wheel's load leaves the
+ * band where K holds ([kz_lo, kz_hi]) or changes from lifted to loaded over the step. */
+static int one_step(const rr_model *m, const rr_model_cache *c, const double g[2][2],
+                    const double f0[4], const double tol[2], const double dx[2], const double x[2],
+                    const double dfy[4], const double dmz[4], const double cd[4],
+                    const double sd[4], rr_loads_warm *warm, rr_wheel_loads *w) {
     if (warm->kfy[0] == 0.0)
         loads_curvature(m, c, warm);
     if (!(warm->kfy[0] > 0.0 && warm->kfy[1] > 0.0))
         return 0;
-    const rr_vehicle *veh = &m->veh;
     double fz[4], dz[4], e[2];
     for (int i = 0; i < 4; i++) {
         const int a = i >> 1;
@@ -202,14 +216,9 @@ static int one_step(const rr_model *m, const rr_model_cache *c, double h_rc, con
     }
     for (int b = 0; b < 2; b++) /* |S_b - S_b,lin| <= e_b */
         e[b] = 0.5 * (fabs(cd[2 * b]) + fabs(cd[2 * b + 1])) * warm->kfy[b] * dx[b] * dx[b];
-    const double hm = h_rc - veh->tyre_radius, mtot = c->mtot;
-    for (int a = 0; a < 2; a++) {
-        const double t2 = 2.0 * (a == 0 ? veh->tf : veh->tr);
-        const double k = hm * (veh->mu[2 * a] + veh->mu[2 * a + 1]) / mtot;
-        const double bound = (fabs(h_rc - k) * e[a] + fabs(k) * e[1 - a]) / t2;
-        if (!(bound <= tol[a]))
+    for (int a = 0; a < 2; a++)
+        if (!(fabs(g[a][a]) * e[a] + fabs(g[a][1 - a]) * e[1 - a] <= tol[a]))
             return 0;
-    }
     for (int i = 0; i < 4; i++) {
         w->fz[i] = fz[i];
         w->fy[i] += dfy[i] * dz[i];
@@ -217,7 +226,7 @@ static int one_step(const rr_model *m, const rr_model_cache *c, double h_rc, con
         w->fy_sv[i] = w->fy[i] * cd[i];
         w->fx_sv[i] = -w->fy[i] * sd[i];
     }
-    rr_link_couple(m, c, h_rc, w->fy_sv, w->J);
+    solve_couple(g, w->fy_sv, w->J);
     w->res[0] = x[0] - w->J[0];
     w->res[1] = x[1] - w->J[2];
     w->converged = 1;
@@ -229,7 +238,6 @@ static int one_step(const rr_model *m, const rr_model_cache *c, double h_rc, con
 int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, const double f0[4],
                    const double alpha[4], const double gamma[4], const double cd[4],
                    const double sd[4], rr_loads_warm *warm, rr_wheel_loads *w) {
-    const rr_vehicle *veh = &m->veh;
     const int couple = m->opts.load_path != RR_LOAD_PAPER;
     double x[2] = {0.0, 0.0}, dfy[4], dmz[4];
     if (couple && warm && warm->n > 0) {
@@ -256,9 +264,11 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
     /* the iteration stops when both residuals are below RR_LOADS_RTOL of their axle's load */
     const double tol[2] = {RR_LOADS_RTOL * (fabs(f0[0]) + fabs(f0[1])),
                            RR_LOADS_RTOL * (fabs(f0[2]) + fabs(f0[3]))};
-    const double R0 = veh->tyre_radius, hm = h_rc - R0;
-    const double mtot = c->mtot;
-    double jac[2][2] = {{1.0, 0.0}, {0.0, 1.0}}, det = 0.0;
+    /* G's coefficients g[a][b] = dG_a/dS_b (solve_couple) */
+    const double hm = h_rc - m->veh.tyre_radius, k0 = hm * c->lc_mum[0], k1 = hm * c->lc_mum[1];
+    const double g[2][2] = {{(h_rc - k0) * c->lc_it2[0], -k0 * c->lc_it2[0]},
+                            {-k1 * c->lc_it2[1], (h_rc - k1) * c->lc_it2[1]}};
+    double jac[2][2] = {{1.0, 0.0}, {0.0, 1.0}}, idet = 0.0;
     double last = INFINITY; /* the previous residual, in tolerances */
     int fresh = 1;          /* evaluate dFy/dFz (a Newton step) at this iteration */
     w->iters = 0;
@@ -279,9 +289,11 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
             w->fy_sv[i] = w->fy[i] * cd[i];
             w->fx_sv[i] = -w->fy[i] * sd[i];
         }
-        rr_link_couple(m, c, h_rc, w->fy_sv, w->J);
-        if (!couple)
+        if (!couple) {
+            w->J[0] = w->J[1] = w->J[2] = w->J[3] = 0.0;
             break;
+        }
+        solve_couple(g, w->fy_sv, w->J);
         const double R[2] = {x[0] - w->J[0], x[1] - w->J[2]};
         w->res[0] = R[0];
         w->res[1] = R[1];
@@ -290,14 +302,7 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
             warm_push(warm, x); /* for the next solve's start */
             break;
         }
-        const double size = fmax(fabs(R[0]) / tol[0], fabs(R[1]) / tol[1]);
-        if (!fresh && !(size <= 1e-2 * last)) {
-            /* the kept Jacobian no longer contracts well: a fresh one at this x next */
-            fresh = 1;
-            last = INFINITY;
-            continue;
-        }
-        last = size;
+        const int newton = fresh;
         if (fresh) {
             /* s_a = dS_a/dx_a: the left load falls by dx, the right one rises (where loaded) */
             double sa[2];
@@ -306,30 +311,38 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
                 sa[a] =
                     (w->fz[r] > 0 ? cd[r] * dfy[r] : 0.0) - (w->fz[l] > 0 ? cd[l] * dfy[l] : 0.0);
             }
-            /* G_a = (h S_a - (h - R0) mu_a (S_f + S_r) / mtot) / (2 t_a) */
-            for (int a = 0; a < 2; a++) {
-                const double t2 = 2.0 * (a == 0 ? veh->tf : veh->tr);
-                const double k = hm * (veh->mu[2 * a] + veh->mu[2 * a + 1]) / mtot;
+            for (int a = 0; a < 2; a++) /* dR/dx = I - dG/dS dS/dx */
                 for (int b = 0; b < 2; b++)
-                    jac[a][b] = (a == b ? 1.0 : 0.0) - ((a == b ? h_rc : 0.0) - k) * sa[b] / t2;
-            }
-            det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
+                    jac[a][b] = (a == b ? 1.0 : 0.0) - g[a][b] * sa[b];
+            const double det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
+            idet = fabs(det) > 1e-9 && isfinite(det) ? 1.0 / det : 0.0;
             fresh = 0;
+        } else {
+            /* a chord step, while each shrinks the residual a hundredfold */
+            const double size = fmax(fabs(R[0]) / tol[0], fabs(R[1]) / tol[1]);
+            if (!(size <= 1e-2 * last)) { /* no longer: a fresh Jacobian at this x next */
+                fresh = 1;
+                last = INFINITY;
+                continue;
+            }
+            last = size;
         }
-        if (!(fabs(det) > 1e-9) || !isfinite(det)) { /* no slope to follow: a fixed-point step */
+        if (idet == 0.0) { /* no slope to follow: a fixed-point step */
             x[0] = w->J[0];
             x[1] = w->J[2];
             fresh = 1;
             last = INFINITY;
             continue;
         }
-        const double dx[2] = {-(jac[1][1] * R[0] - jac[0][1] * R[1]) / det,
-                              -(jac[0][0] * R[1] - jac[1][0] * R[0]) / det};
+        const double dx[2] = {-(jac[1][1] * R[0] - jac[0][1] * R[1]) * idet,
+                              -(jac[0][0] * R[1] - jac[1][0] * R[0]) * idet};
         x[0] += dx[0];
         x[1] += dx[1];
         if (chain && warm && warm->solves >= 8 &&
-            one_step(m, c, h_rc, f0, tol, dx, x, dfy, dmz, cd, sd, warm, w))
+            one_step(m, c, g, f0, tol, dx, x, dfy, dmz, cd, sd, warm, w))
             break; /* the step's linearisation is within the tolerance: no evaluation at x */
+        if (newton)
+            last = fmax(fabs(R[0]) / tol[0], fabs(R[1]) / tol[1]);
     }
     if (warm) {
         warm->solves++;
