@@ -14,7 +14,9 @@
  * follows it from behind. Blocks of F frames alternate (rollreplay, MuJoCo, rollreplay, ...) for
  * R rounds; the totals give the frames/s of each and their ratio, wall clock and process CPU time.
  *
- * usage: bench_mujoco [--frames F] [--rounds R] [--out DIR]   (built only with libmujoco-dev) */
+ * usage: bench_mujoco [--frames F] [--rounds R] [--out DIR] [--lod PX]   (built only with
+ * libmujoco-dev; --lod: rollreplay's level-of-detail bound in pixels, 0 off, default
+ * RR_RENDER_LOD_PX) */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -358,6 +360,7 @@ static void mj_close(mj_side *s) {
 /* ---------------------------------------------------------------- main */
 int main(int argc, char **argv) {
     int frames = 20, rounds = 3;
+    double lod_px = -1.0;
     const char *out = "build-bench-out/mujoco_ab";
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--frames") && i + 1 < argc)
@@ -366,8 +369,11 @@ int main(int argc, char **argv) {
             rounds = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--out") && i + 1 < argc)
             out = argv[++i];
+        else if (!strcmp(argv[i], "--lod") && i + 1 < argc)
+            lod_px = atof(argv[++i]);
         else {
-            fprintf(stderr, "usage: bench_mujoco [--frames F] [--rounds R] [--out DIR]\n");
+            fprintf(stderr,
+                    "usage: bench_mujoco [--frames F] [--rounds R] [--out DIR] [--lod PX]\n");
             return 2;
         }
     }
@@ -430,9 +436,12 @@ int main(int argc, char **argv) {
         fprintf(stderr, "bench_mujoco: rollreplay: %s\n", buf);
         return 2;
     }
+    if (lod_px >= 0.0)
+        rr_render_set_lod(rr_replay_painter_renderer(p), lod_px);
     const rr_render_info *ri = rr_renderer_info(rr_replay_painter_renderer(p));
-    printf("  rollreplay: %s, %d + %d triangles, %s\n", ri->device, ri->body_triangles,
-           ri->wheel_triangles, ri->gl_renderer);
+    printf("  rollreplay: %s, %d + %d triangles (levels of detail %d + %d, lod %g px), %s\n",
+           ri->device, ri->body_triangles, ri->wheel_triangles, ri->lod_levels[0],
+           ri->lod_levels[1], ri->lod_px, ri->gl_renderer);
     mj_side mj;
     if (!mj_open(&mj, out)) {
         mj_close(&mj);

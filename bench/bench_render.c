@@ -4,9 +4,10 @@
  * as "rollreplay render" does; frames in OUT/pipelined/frames).
  *
  * usage: bench_render [--frames N] [--repeat R] [--out DIR] [--body-mesh F --wheel-mesh F]
- *                     [--png-level N] [--quick] [--config WxH,MSAA,SHADOWS]...
+ *                     [--png-level N] [--quick] [--config WxH,MSAA,SHADOWS]... [--lod PX]
  * (--config, up to 8 times, replaces the default configurations, e.g. --config 1280x720,4,0 for
- * MSAA without shadows)
+ * MSAA without shadows; --lod PX: the level of detail's bound in pixels, 0 off, default
+ * RR_RENDER_LOD_PX; the vehicle triangles drawn per frame in each view are printed)
  * Configurations: 1280x720 and 1920x1080 with 4x MSAA, shadows and HUD; 1280x720 with MSAA and
  * shadows off. Each is repeated R times and the best run is reported (the machine is shared).
  * The scene: a fishhook-like trajectory of the default vehicle, chase camera and side inset. */
@@ -31,6 +32,7 @@ typedef struct bench_cfg {
 typedef struct bench_res {
     double shadow, main_, readback, overlay, encode, serial_fps, pipelined_fps, draw_ms;
     double draw_cpu_ms, pipe_cpu_ms; /* process CPU time (all threads) per frame */
+    double tris[3];                  /* vehicle triangles a frame: shadow pass, main view, inset */
 } bench_res;
 
 /* CPU time of the whole process (llvmpipe's rasteriser threads and the encoder included): on a
@@ -102,7 +104,8 @@ static int encode(const rr_image *img, long j, void *user) {
 }
 
 static int run_cfg(const bench_cfg *c, const rr_view *v, const char *body, const char *wheel,
-                   int frames, enc_job *ej, bench_res *res, rr_render_info *info_out) {
+                   int frames, double lod_px, enc_job *ej, bench_res *res,
+                   rr_render_info *info_out) {
     /* the renderer and HUD as "rollreplay render" makes them (rr_replay painter) */
     rr_replay_opts o;
     rr_replay_opts_default(&o);
@@ -127,6 +130,8 @@ static int run_cfg(const bench_cfg *c, const rr_view *v, const char *body, const
     }
     rr_renderer *r = rr_replay_painter_renderer(p);
     rr_hud *hud = rr_replay_painter_hud(p);
+    if (lod_px >= 0.0)
+        rr_render_set_lod(r, lod_px);
     *info_out = *rr_renderer_info(r);
     rr_image img;
     rr_image_init(&img, c->w, c->h);
@@ -153,6 +158,8 @@ static int run_cfg(const bench_cfg *c, const rr_view *v, const char *body, const
         res->readback += tm.readback_ms;
         res->overlay += t1 - t0;
         res->encode += t2 - t1;
+        for (int k = 0; k < 3; k++)
+            res->tris[k] += (double)tm.triangles[k] / frames;
     }
     res->serial_fps = frames / ((rr_clock_ms() - t_all) / 1e3);
     res->shadow /= frames;
@@ -201,6 +208,7 @@ static int run_cfg(const bench_cfg *c, const rr_view *v, const char *body, const
 
 int main(int argc, char **argv) {
     int frames = 60, repeat = 3, level = 1, quick = 0, nuser = 0;
+    double lod_px = -1.0; /* < 0: the renderer's default */
     bench_cfg user[8];
     char user_name[8][64];
     const char *out = "build-bench-out", *body = NULL, *wheel = NULL;
@@ -219,6 +227,8 @@ int main(int argc, char **argv) {
             level = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--quick"))
             quick = 1;
+        else if (!strcmp(argv[i], "--lod") && i + 1 < argc)
+            lod_px = atof(argv[++i]);
         else if (!strcmp(argv[i], "--config") && i + 1 < argc && nuser < 8) {
             bench_cfg *c = &user[nuser];
             if (sscanf(argv[++i], "%dx%d,%d,%d", &c->w, &c->h, &c->msaa, &c->shadows) != 4 ||
@@ -232,7 +242,7 @@ int main(int argc, char **argv) {
         } else {
             fprintf(stderr, "usage: bench_render [--frames N] [--repeat R] [--out DIR] "
                             "[--body-mesh F] [--wheel-mesh F] [--png-level N] [--quick] "
-                            "[--config WxH,MSAA,SHADOWS]...\n");
+                            "[--config WxH,MSAA,SHADOWS]... [--lod PX]\n");
             return 2;
         }
     }
@@ -268,7 +278,7 @@ int main(int argc, char **argv) {
         bench_res best;
         for (int rep = 0; rep < repeat; rep++) {
             bench_res res;
-            int st = run_cfg(&cfg[k], &v, body, wheel, frames, &ej, &res, &info);
+            int st = run_cfg(&cfg[k], &v, body, wheel, frames, lod_px, &ej, &res, &info);
             if (st) {
                 fprintf(stderr, "bench_render: %s: %s\n", cfg[k].name, rr_strerror(st));
                 return 2;
@@ -295,6 +305,8 @@ int main(int argc, char **argv) {
                cfg[k].name, best.shadow, best.main_, best.readback, best.overlay, best.encode,
                best.draw_ms, best.draw_cpu_ms, best.serial_fps, best.pipelined_fps,
                best.pipe_cpu_ms, ratio);
+        printf("%-33s vehicle triangles a frame: shadow %.0f, main %.0f, inset %.0f (lod %g px)\n",
+               "", best.tris[0], best.tris[1], best.tris[2], info.lod_px);
         fflush(stdout);
     }
     printf("\nGL_RENDERER %s\nGL_VERSION %s\nGL_SHADING_LANGUAGE_VERSION %s\nMesa %s, %s profile, "
@@ -303,6 +315,13 @@ int main(int argc, char **argv) {
            info.gl_renderer, info.gl_version, info.glsl_version, info.mesa_version, info.profile,
            info.backend, info.body_mesh, info.body_triangles, info.wheel_mesh, info.wheel_triangles,
            frames, repeat, level);
+    for (int k = 0; k < 2; k++) {
+        printf("%s levels of detail:", k ? "wheel" : "body");
+        for (int i = 0; i < info.lod_levels[k]; i++)
+            printf(" %d (%.2g mm, %.2g cm2)", info.lod_triangles[k][i],
+                   1e3 * info.lod_error_m[k][i], 1e4 * info.lod_shade_m2[k][i]);
+        printf("\n");
+    }
     rr_view_free(&v);
     rr_traj_free(&tr);
     return 0;

@@ -573,6 +573,90 @@ static void test_winding(void) {
     rr_traj_free(&tr);
 }
 
+/* level of detail (docs/rendering.md) on the default assets: a chain of coarser levels with
+ * growing errors; the main view's triangles never grow as the camera backs away, a close-up draws
+ * the meshes as loaded, a far camera fewer; the shadow pass takes levels too; off (lod_px 0)
+ * draws the full meshes in every view; the same frame twice gives the same bytes */
+static void test_lod(void) {
+    rr_traj tr;
+    traj2(&tr, NULL, NULL, NULL, 0);
+    rr_render_opts o;
+    opts_small(&o);
+    o.body_mesh = o.wheel_mesh = NULL; /* the default sedan and wheel */
+    o.msaa = 0;
+    RR_CHECK(o.lod_px == RR_RENDER_LOD_PX);
+    rr_view v;
+    rr_renderer *r = NULL;
+    RR_ASSERT(rr_view_init(&v, &tr, NULL) == RR_OK);
+    rr_camera cam = {{-3.0, 0.0, 1.5}, {0.0, 0.0, 0.6}, {0.0, 0.0, 1.0}, 40.0 * RR_DEG};
+    o.fixed_camera = &cam;
+    RR_CHECK(rr_renderer_create(&r, &o, &v, NULL) == RR_OK);
+    if (!r) {
+        rr_view_free(&v);
+        rr_traj_free(&tr);
+        return;
+    }
+    const rr_render_info *in = rr_renderer_info(r);
+    RR_CHECK(in->lod_px == RR_RENDER_LOD_PX);
+    for (int k = 0; k < 2; k++) {
+        RR_CHECK_MSG(in->lod_levels[k] >= 2, "mesh %d: %d levels", k, in->lod_levels[k]);
+        RR_CHECK(in->lod_triangles[k][0] == (k ? in->wheel_triangles : in->body_triangles));
+        RR_CHECK(in->lod_error_m[k][0] == 0.0);
+        for (int i = 1; i < in->lod_levels[k]; i++) {
+            RR_CHECK(in->lod_triangles[k][i] < in->lod_triangles[k][i - 1]);
+            RR_CHECK(in->lod_error_m[k][i] >= in->lod_error_m[k][i - 1]);
+            RR_CHECK(in->lod_shade_m2[k][i] >= in->lod_shade_m2[k][i - 1]);
+        }
+    }
+    const long full = in->body_triangles + 4L * in->wheel_triangles;
+    rr_frame f;
+    rr_view_frame(&v, 0.5, &f);
+    rr_image im[3];
+    for (int k = 0; k < 3; k++)
+        RR_ASSERT(rr_image_init(&im[k], W, H) == RR_OK);
+    static const double dist[] = {3.0, 6.0, 12.0, 25.0, 50.0, 100.0, 200.0};
+    long prev = full + 1, shadow = 0;
+    for (size_t k = 0; k < sizeof dist / sizeof dist[0]; k++) {
+        cam.eye[0] = -dist[k];
+        cam.eye[2] = 0.6 + 0.3 * dist[k];
+        rr_render_timing tm;
+        RR_CHECK(rr_render_frame(r, &f, &im[0], &tm) == RR_OK);
+        fprintf(stderr, "lod: camera %5.0f m back: triangles shadow %ld, main %ld (full %ld)\n",
+                dist[k], tm.triangles[0], tm.triangles[1], full);
+        RR_CHECK_MSG(tm.triangles[1] <= prev, "%g m: %ld triangles, %ld nearer", dist[k],
+                     tm.triangles[1], prev);
+        if (k == 0)
+            RR_CHECK_MSG(tm.triangles[1] == full, "close-up: %ld of %ld", tm.triangles[1], full);
+        prev = tm.triangles[1];
+        shadow = tm.triangles[0];
+    }
+    RR_CHECK_MSG(prev < full / 2, "200 m away: %ld of %ld triangles", prev, full);
+    RR_CHECK_MSG(shadow < full, "shadow pass: %ld of %ld triangles", shadow, full);
+    /* determinism: the same frame again, and from a second renderer */
+    RR_CHECK(rr_render_frame(r, &f, &im[1], NULL) == RR_OK);
+    RR_CHECK(memcmp(im[0].rgba, im[1].rgba, (size_t)H * im[0].stride) == 0);
+    rr_renderer *r2 = NULL;
+    RR_CHECK(rr_renderer_create(&r2, &o, &v, NULL) == RR_OK);
+    if (r2) {
+        RR_CHECK(rr_render_frame(r2, &f, &im[2], NULL) == RR_OK);
+        RR_CHECK(memcmp(im[0].rgba, im[2].rgba, (size_t)H * im[0].stride) == 0);
+        rr_renderer_destroy(r2);
+    }
+    /* off: the meshes as loaded in every view, also 200 m away */
+    rr_render_set_lod(r, 0.0);
+    RR_CHECK(in->lod_px == 0.0);
+    rr_render_timing tm;
+    RR_CHECK(rr_render_frame(r, &f, &im[1], &tm) == RR_OK);
+    RR_CHECK(tm.triangles[0] == full && tm.triangles[1] == full);
+    rr_renderer_destroy(r);
+    o.lod_px = -1.0; /* refused */
+    RR_CHECK(rr_renderer_create(&r, &o, &v, NULL) == RR_EINVAL);
+    for (int k = 0; k < 3; k++)
+        rr_image_free(&im[k]);
+    rr_view_free(&v);
+    rr_traj_free(&tr);
+}
+
 int main(void) {
     write_meshes();
     RR_RUN(test_mesh_placement);
@@ -583,5 +667,6 @@ int main(void) {
     RR_RUN(test_deterministic);
     RR_RUN(test_partial_columns);
     RR_RUN(test_winding);
+    RR_RUN(test_lod);
     return RR_TEST_RESULT();
 }

@@ -114,7 +114,17 @@ typedef struct rr_render_opts {
     double ghost_alpha;   /* opacity of the ghost vehicle (rr_render_set_ghost), default 0.45 */
     float ghost_color[3]; /* its tint, linear RGB (default: rr_run_rgb(1), the ghost yellow) */
     rr_render_backend backend; /* GL context backend (default RR_BACKEND_OSMESA) */
+    double lod_px; /* level of detail (docs/rendering.md): each draw of the body and the wheels
+                    * (shadow pass, main view, inset, ghost) takes the coarsest simplified level
+                    * whose geometric error, projected at the nearest point of the mesh's
+                    * bounding sphere, is at most lod_px pixels (shadow map texels); default
+                    * RR_RENDER_LOD_PX; 0: off, the meshes as loaded in every draw */
 } rr_render_opts;
+
+/* the default screen-space error of the level of detail, pixels (docs/rendering.md) */
+#define RR_RENDER_LOD_PX 0.5
+/* levels of detail a mesh has at most (level 0: the mesh as loaded) */
+#define RR_RENDER_LOD_MAX 8
 
 void rr_render_opts_default(rr_render_opts *o);
 
@@ -130,12 +140,21 @@ typedef struct rr_render_info {
     char body_mesh[512], wheel_mesh[512]; /* the files loaded */
     rr_mesh_report body_report, wheel_report;
     char inset_label[32]; /* "side view" etc., "" without an inset */
+    double lod_px;        /* the level of detail's bound, pixels (0: off) */
+    /* each mesh's levels of detail (0 body, 1 wheel): triangles and geometric error, metres */
+    int lod_levels[2];
+    int lod_triangles[2][RR_RENDER_LOD_MAX];
+    double lod_error_m[2][RR_RENDER_LOD_MAX];
+    double lod_shade_m2[2][RR_RENDER_LOD_MAX]; /* surface shaded differently, m^2 */
 } rr_render_info;
 
 /* Time spent in each stage of the last rr_render_frame, milliseconds (stages are separated with
  * glFinish only when timing is asked for). */
 typedef struct rr_render_timing {
     double shadow_ms, main_ms, readback_ms;
+    /* vehicle triangles submitted (body, wheels and ghost, every pass and rectangle) in the
+     * shadow pass, the main view and the inset view */
+    long triangles[3];
 } rr_render_timing;
 
 /* Creates the GL context (pins GALLIUM_DRIVER=llvmpipe when unset), loads and places the meshes
@@ -152,6 +171,9 @@ const rr_render_info *rr_renderer_info(const rr_renderer *r);
  * must be width x height. Deterministic: the same frame gives the same bytes. Returns RR_OK or
  * RR_EGL / RR_EINVAL. Nullable: tm. */
 int rr_render_frame(rr_renderer *r, const rr_frame *f, rr_image *img, rr_render_timing *tm);
+/* The level of detail's bound for the frames that follow, pixels (rr_render_opts.lod_px; 0 or
+ * outside 0..64: off, the meshes as loaded). */
+void rr_render_set_lod(rr_renderer *r, double px);
 /* A second vehicle for the frames that follow (another run at the same time: a "ghost"), drawn
  * over the scene, translucent (ghost_alpha) and tinted (ghost_color), after a depth-only pass so
  * each pixel blends once with what lies under it; where the main vehicle is in front of it (or

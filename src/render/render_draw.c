@@ -24,6 +24,7 @@
 
 #include "render_ctx.h"
 #include "render_gl.h"
+#include "render_lod.h"
 #include "render_shaders.h"
 #include "render_weld.h"
 #include "rollreplay/rr_mat4.h"
@@ -32,12 +33,30 @@
 #define SUN_AZIMUTH_DEG 215.0 /* direction the sun is in, from +x toward +y */
 #define SUN_ELEVATION_DEG 58.0
 #define GROUND_HALF 400.0 /* the road's quad: half its side, m */
+#define NEAR_PLANE 0.25   /* every view's near and far planes, m */
+#define FAR_PLANE 800.0
 
 typedef struct gpu_mesh {
     GLuint vao, vbo, ebo;
     GLsizei nidx;
-    int cull; /* closed and wound outward (checked at load): back faces can be culled */
+    int cull;       /* closed and wound outward (checked at load): back faces can be culled */
+    render_lod lod; /* levels of detail (index is NULL once uploaded: the levels are in ebo) */
 } gpu_mesh;
+
+/* what a draw's level of detail is chosen from (render_lod.h): a perspective view, or the shadow
+ * map's orthographic one with its texel size */
+typedef struct lod_cam {
+    int ortho;
+    double eye[3], fwd[3]; /* perspective: the camera and its unit view direction */
+    double f_px;           /* pixels per unit of the image plane at distance 1 */
+    double texel;          /* orthographic: world units per texel */
+} lod_cam;
+
+enum { VIEW_SHADOW = 0, VIEW_MAIN = 1, VIEW_INSET = 2 };
+
+/* a simplified level is drawn in a shaded view only where the surface it shades differently (a
+ * normal turned by more than 10 degrees, render_lod.h) covers at most this many pixels */
+#define LOD_SHADE_PX2 1.0
 
 typedef struct prog_loc {
     GLint model, normal_mat, vp, light_vp, eye, sun_dir, sun_color, sky_amb, ground_amb, fog,
@@ -71,6 +90,7 @@ struct rr_renderer {
     int vbox[4];                     /* the free area chosen from o.view_box (w = 0: none) */
     rr_frame ghost;                  /* second run's vehicle (rr_render_set_ghost) */
     int has_ghost;
+    long triangles[3]; /* vehicle triangles submitted per view in this frame (VIEW_*) */
 };
 
 static void choose_view_box(rr_renderer *r, const rr_frame *f);
@@ -90,6 +110,7 @@ void rr_render_opts_default(rr_render_opts *o) {
     rr_mesh_opts_default(&o->mesh);
     o->wheels = 1;
     o->ghost_alpha = 0.45;
+    o->lod_px = RR_RENDER_LOD_PX;
     {
         /* the ghost run's colour (rr_run_rgb, sRGB), in linear */
         double g[3];
@@ -232,7 +253,30 @@ static int mesh_closed_outward(const rr_mesh *m) {
     return ok;
 }
 
-static void upload_mesh(gpu_mesh *g, const rr_mesh *m) {
+/* a level of detail is kept only where it can be drawn as the mesh is (render_lod_build) */
+typedef struct lod_keep_ctx {
+    const rr_mesh *m;
+    int cull;
+} lod_keep_ctx;
+
+static int lod_keep(const unsigned *idx, size_t n, void *user) {
+    const lod_keep_ctx *k = user;
+    if (!k->cull)
+        return 1;
+    rr_mesh lv = *k->m;
+    lv.index = (unsigned *)idx;
+    lv.ntris = (int)(n / 3);
+    return mesh_closed_outward(&lv);
+}
+
+/* the mesh's vertices and every level's indices (level 0 first: the mesh's own, so a draw of
+ * level 0 is the draw without levels of detail) */
+static int upload_mesh(gpu_mesh *g, const rr_mesh *m) {
+    g->cull = mesh_closed_outward(m);
+    lod_keep_ctx kc = {m, g->cull};
+    if (render_lod_build(m->vert, (size_t)m->nverts, 9, m->index, (size_t)m->ntris * 3, lod_keep,
+                         &kc, &g->lod))
+        return RR_ENOMEM;
     glGenVertexArrays(1, &g->vao);
     glBindVertexArray(g->vao);
     glGenBuffers(1, &g->vbo);
@@ -241,12 +285,14 @@ static void upload_mesh(gpu_mesh *g, const rr_mesh *m) {
                  GL_STATIC_DRAW);
     glGenBuffers(1, &g->ebo);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g->ebo);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)((size_t)m->ntris * 3 * sizeof(unsigned)),
-                 m->index, GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(g->lod.nindex * sizeof(unsigned)),
+                 g->lod.index, GL_STATIC_DRAW);
     vertex_layout();
     g->nidx = (GLsizei)(m->ntris * 3);
-    g->cull = mesh_closed_outward(m);
     glBindVertexArray(0);
+    free(g->lod.index);
+    g->lod.index = NULL;
+    return RR_OK;
 }
 
 static void free_mesh(gpu_mesh *g) {
@@ -256,6 +302,7 @@ static void free_mesh(gpu_mesh *g) {
         glDeleteBuffers(1, &g->vbo);
     if (g->vao)
         glDeleteVertexArrays(1, &g->vao);
+    render_lod_free(&g->lod);
     memset(g, 0, sizeof *g);
 }
 
@@ -450,8 +497,10 @@ int rr_renderer_create(rr_renderer **out, const rr_render_opts *o, const rr_view
     *out = NULL;
     if (o->width < 16 || o->height < 16 || o->width > 8192 || o->height > 8192 ||
         (o->msaa != 0 && o->msaa != 2 && o->msaa != 4) || o->camera < 0 ||
-        o->camera >= RR_CAM_COUNT || o->inset_camera < 0 || o->inset_camera >= RR_CAM_COUNT) {
-        rr_diag_set(d, NULL, 0, "render options", "size 16..8192, msaa 0, 2 or 4", NULL, NULL);
+        o->camera >= RR_CAM_COUNT || o->inset_camera < 0 || o->inset_camera >= RR_CAM_COUNT ||
+        !(o->lod_px >= 0.0 && o->lod_px <= 64.0)) {
+        rr_diag_set(d, NULL, 0, "render options",
+                    "size 16..8192, msaa 0, 2 or 4, level-of-detail pixels 0..64", NULL, NULL);
         return RR_EINVAL;
     }
     rr_renderer *r = calloc(1, sizeof *r);
@@ -543,8 +592,20 @@ int rr_renderer_create(rr_renderer **out, const rr_render_opts *o, const rr_view
         }
         locate(r->prog[k], &r->loc[k]);
     }
-    upload_mesh(&r->body, &body);
-    upload_mesh(&r->wheel, &wheel);
+    if (upload_mesh(&r->body, &body) || upload_mesh(&r->wheel, &wheel)) {
+        st = RR_ENOMEM;
+        goto fail;
+    }
+    r->info.lod_px = r->o.lod_px > 0.0 ? r->o.lod_px : 0.0;
+    for (int k = 0; k < 2; k++) {
+        const render_lod *c = k ? &r->wheel.lod : &r->body.lod;
+        r->info.lod_levels[k] = c->n;
+        for (int i = 0; i < c->n; i++) {
+            r->info.lod_triangles[k][i] = (int)(c->count[i] / 3);
+            r->info.lod_error_m[k][i] = c->error[i];
+            r->info.lod_shade_m2[k][i] = c->shade_area[i];
+        }
+    }
     r->info.body_report.culled = r->body.cull;
     r->info.wheel_report.culled = r->wheel.cull;
     rr_mesh_free(&body);
@@ -639,8 +700,49 @@ void rr_renderer_destroy(rr_renderer *r) {
 const rr_render_info *rr_renderer_info(const rr_renderer *r) { return &r->info; }
 
 /* ---------------------------------------------------------------- per frame */
-/* mirrored: a model matrix whose upper 3x3 has a negative determinant turns the winding round */
-static void draw_mesh_culled(const gpu_mesh *g, const double m[16]) {
+/* the level of detail of mesh g drawn with model matrix m in view lc (render_lod.h): 0 with the
+ * level of detail off */
+static int lod_level(const rr_renderer *r, const gpu_mesh *g, const double m[16],
+                     const lod_cam *lc) {
+    if (g->lod.n <= 1 || !(r->o.lod_px > 0.0))
+        return 0;
+    double c[3], s = 0.0;
+    rr_mat4_apply(m, g->lod.centre, c);
+    for (int j = 0; j < 3; j++) /* the largest column norm: the matrix's largest scale */
+        s = fmax(s, sqrt(m[4 * j] * m[4 * j] + m[4 * j + 1] * m[4 * j + 1] +
+                         m[4 * j + 2] * m[4 * j + 2]));
+    double allowed;
+    if (lc->ortho)
+        allowed = r->o.lod_px * lc->texel;
+    else
+        allowed = render_lod_allowed_persp(lc->eye, lc->fwd, lc->f_px, r->o.lod_px, NEAR_PLANE, c,
+                                           g->lod.radius * s);
+    /* shaded views: at most LOD_SHADE_PX2 pixels of surface shaded with a normal turned by
+     * more than 10 degrees; allowed / lod_px is the size of a pixel at the sphere's nearest
+     * point (mesh units). The shadow map holds depth alone: no normals. */
+    double mpp = allowed / r->o.lod_px / (s > 0.0 ? s : 1.0);
+    return render_lod_pick(&g->lod, s > 0.0 ? allowed / s : 0.0,
+                           lc->ortho ? INFINITY : LOD_SHADE_PX2 * mpp * mpp);
+}
+
+static void lod_cam_persp(const rr_camera *cam, double f_px, lod_cam *lc) {
+    double n = 0.0;
+    memset(lc, 0, sizeof *lc);
+    for (int a = 0; a < 3; a++) {
+        lc->eye[a] = cam->eye[a];
+        lc->fwd[a] = cam->target[a] - cam->eye[a];
+        n += lc->fwd[a] * lc->fwd[a];
+    }
+    n = sqrt(n);
+    for (int a = 0; a < 3; a++)
+        lc->fwd[a] = n > 0.0 ? lc->fwd[a] / n : 0.0;
+    lc->f_px = n > 0.0 ? f_px : 0.0;
+}
+
+/* mirrored: a model matrix whose upper 3x3 has a negative determinant turns the winding round;
+ * level: the level of detail (lod_level), counted into the frame's triangles of view */
+static void draw_mesh_culled(rr_renderer *r, const gpu_mesh *g, const double m[16], int level,
+                             int view) {
     double det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[4] * (m[1] * m[10] - m[2] * m[9]) +
                  m[8] * (m[1] * m[6] - m[2] * m[5]);
     if (g->cull) {
@@ -650,7 +752,10 @@ static void draw_mesh_culled(const gpu_mesh *g, const double m[16]) {
         glDisable(GL_CULL_FACE);
     }
     glBindVertexArray(g->vao);
-    glDrawElements(GL_TRIANGLES, g->nidx, GL_UNSIGNED_INT, (void *)0);
+    const size_t first = level > 0 ? g->lod.first[level] : 0;
+    const GLsizei count = level > 0 ? (GLsizei)g->lod.count[level] : g->nidx;
+    glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT, (void *)(first * sizeof(unsigned)));
+    r->triangles[view] += count / 3;
     glDisable(GL_CULL_FACE);
     glFrontFace(GL_CCW);
 }
@@ -733,12 +838,17 @@ static void shadow_pass(rr_renderer *r, const rr_frame *f) {
     glUseProgram(r->prog[RR_PROG_SHADOW]);
     set_mat4(l->light_vp, r->light_vp);
     set_mat4(l->model, f->body);
-    draw_mesh_culled(&r->body, f->body);
+    /* the light's view: orthographic over 2 mesh_radius, sm texels */
+    lod_cam lc;
+    memset(&lc, 0, sizeof lc);
+    lc.ortho = 1;
+    lc.texel = 2.0 * r->mesh_radius / sm;
+    draw_mesh_culled(r, &r->body, f->body, lod_level(r, &r->body, f->body, &lc), VIEW_SHADOW);
     for (int i = 0; i < 4 * (r->o.wheels != 0); i++) {
         double m[16];
         wheel_model(f, i, m);
         set_mat4(l->model, m);
-        draw_mesh_culled(&r->wheel, m);
+        draw_mesh_culled(r, &r->wheel, m, lod_level(r, &r->wheel, m, &lc), VIEW_SHADOW);
     }
     glDisable(GL_POLYGON_OFFSET_FILL);
 }
@@ -775,6 +885,11 @@ static void common_uniforms(const rr_renderer *r, const prog_loc *l, const doubl
         glUniform1f(l->shadow_bias, 0.0008f);
 }
 
+void rr_render_set_lod(rr_renderer *r, double px) {
+    r->o.lod_px = px > 0.0 && px <= 64.0 ? px : 0.0;
+    r->info.lod_px = r->o.lod_px;
+}
+
 void rr_render_set_ghost(rr_renderer *r, const rr_frame *ghost) {
     r->has_ghost = ghost != NULL;
     if (ghost)
@@ -785,7 +900,8 @@ void rr_render_set_ghost(rr_renderer *r, const rr_frame *ghost) {
  * front of it (or coincides with it: the ghost is pushed back by a polygon offset) the main
  * vehicle stays solid. A depth-only pass first keeps the ghost's nearest surface per pixel, so
  * each pixel blends exactly once with what lies behind it, in the target's sRGB-encoded values. */
-static void draw_ghost(rr_renderer *r, const double vp[16], const double eye[3]) {
+static void draw_ghost(rr_renderer *r, const double vp[16], const double eye[3], const lod_cam *lc,
+                       int view) {
     const rr_frame *g = &r->ghost;
     const prog_loc *l = &r->loc[RR_PROG_LIT];
     glUseProgram(r->prog[RR_PROG_LIT]);
@@ -811,13 +927,13 @@ static void draw_ghost(rr_renderer *r, const double vp[16], const double eye[3])
         }
         set_mat4(l->model, g->body);
         set_normal_mat(l->normal_mat, g->body);
-        draw_mesh_culled(&r->body, g->body);
+        draw_mesh_culled(r, &r->body, g->body, lod_level(r, &r->body, g->body, lc), view);
         for (int i = 0; i < 4 * (r->o.wheels != 0); i++) {
             double m[16];
             wheel_model(g, i, m);
             set_mat4(l->model, m);
             set_normal_mat(l->normal_mat, m);
-            draw_mesh_culled(&r->wheel, m);
+            draw_mesh_culled(r, &r->wheel, m, lod_level(r, &r->wheel, m, lc), view);
         }
     }
     glDisable(GL_BLEND);
@@ -912,16 +1028,19 @@ static int sky_first_row(const double vp[16], const double o[2], const int vw[4]
  * force (NULL: none); vehicle = 0 leaves out the vehicle and the ghost (their rectangles are
  * drawn multisampled) */
 static void draw_view(rr_renderer *r, const rr_frame *f, const rr_camera *cam, double aspect,
-                      const double adj[16], const int vw[4], const int *sc, int vehicle) {
+                      const double adj[16], const int vw[4], const int *sc, int vehicle, int view) {
     const int vh = vw[3];
     double v[16], p0[16], p[16], vp[16];
     rr_mat4_look_at(v, cam->eye, cam->target, cam->up);
-    rr_mat4_perspective(p0, cam->fovy, aspect, 0.25, 800.0);
+    rr_mat4_perspective(p0, cam->fovy, aspect, NEAR_PLANE, FAR_PLANE);
     if (adj)
         rr_mat4_mul(p, adj, p0);
     else
         memcpy(p, p0, sizeof p);
     rr_mat4_mul(vp, p, v);
+    /* the level of detail: pixels per unit at distance 1 (the framing's zoom adj[0] included) */
+    lod_cam lc;
+    lod_cam_persp(cam, (adj ? adj[0] : 1.0) * 0.5 * vh / tan(0.5 * cam->fovy), &lc);
 
     /* front to back, so that early depth tests skip hidden fragments (with MSAA every shaded
      * fragment is costly on llvmpipe): vehicle, ground, the path blended onto it, then the sky
@@ -937,7 +1056,7 @@ static void draw_view(rr_renderer *r, const rr_frame *f, const rr_camera *cam, d
         glUniform1f(l->tint_amount, 0.0f);
         glUniform3f(l->emissive, 0.0f, 0.0f, 0.0f);
         glUniform1f(l->gloss, 1.0f);
-        draw_mesh_culled(&r->body, f->body);
+        draw_mesh_culled(r, &r->body, f->body, lod_level(r, &r->body, f->body, &lc), view);
         glUniform1f(l->gloss, 0.3f);
         for (int i = 0; i < 4 * (r->o.wheels != 0); i++) {
             double m[16];
@@ -950,7 +1069,7 @@ static void draw_view(rr_renderer *r, const rr_frame *f, const rr_camera *cam, d
                 glUniform3f(l->emissive, 0.20f, 0.07f, 0.0f);
             else
                 glUniform3f(l->emissive, 0.0f, 0.0f, 0.0f);
-            draw_mesh_culled(&r->wheel, m);
+            draw_mesh_culled(r, &r->wheel, m, lod_level(r, &r->wheel, m, &lc), view);
         }
     }
     /* the road: first the patch the shadow map covers, marked in the stencil buffer, then the
@@ -1039,7 +1158,7 @@ static void draw_view(rr_renderer *r, const rr_frame *f, const rr_camera *cam, d
         glDepthFunc(GL_LESS);
     }
     if (r->has_ghost && vehicle)
-        draw_ghost(r, vp, cam->eye);
+        draw_ghost(r, vp, cam->eye, &lc, view);
 }
 
 /* The main camera for frame f and the clip-space adjustment that frames the vehicle into
@@ -1089,7 +1208,7 @@ static double frame_into(const rr_renderer *r, const rr_frame *f, const rr_camer
         return 0.0;
     double v[16], p[16], vp[16];
     rr_mat4_look_at(v, cam->eye, cam->target, cam->up);
-    rr_mat4_perspective(p, cam->fovy, (double)w / (double)h, 0.25, 800.0);
+    rr_mat4_perspective(p, cam->fovy, (double)w / (double)h, NEAR_PLANE, FAR_PLANE);
     rr_mat4_mul(vp, p, v);
     double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
     double pts[8 + 4 * 8][3];
@@ -1156,7 +1275,7 @@ typedef struct frame_views {
 static void view_vp(const rr_camera *cam, double aspect, const double adj[16], double vp[16]) {
     double v[16], p0[16], p[16];
     rr_mat4_look_at(v, cam->eye, cam->target, cam->up);
-    rr_mat4_perspective(p0, cam->fovy, aspect, 0.25, 800.0);
+    rr_mat4_perspective(p0, cam->fovy, aspect, NEAR_PLANE, FAR_PLANE);
     if (adj)
         rr_mat4_mul(p, adj, p0);
     else
@@ -1330,7 +1449,7 @@ static void draw_frame(rr_renderer *r, const rr_frame *f, const frame_views *fv,
     punch_holes(holes, nholes, clip, clip);
     /* a rectangle inside the inset is all inset */
     if (!(clip && fv->inset && rect_inside(clip, fv->iborder)))
-        draw_view(r, f, &fv->cam, (double)w / (double)h, fv->adj, frame, clip, vmain);
+        draw_view(r, f, &fv->cam, (double)w / (double)h, fv->adj, frame, clip, vmain, VIEW_MAIN);
     if (fv->inset) {
         int c[4], ib[4];
         memcpy(c, fv->iborder, sizeof c);
@@ -1346,7 +1465,7 @@ static void draw_frame(rr_renderer *r, const rr_frame *f, const frame_views *fv,
                 glViewport(fv->ibox[0], fv->ibox[1], fv->ibox[2], fv->ibox[3]);
                 punch_holes(holes, nholes, ib, ib);
                 draw_view(r, f, &fv->icam, (double)r->inset_w / (double)r->inset_h, NULL, fv->ibox,
-                          ib, vinset);
+                          ib, vinset, VIEW_INSET);
             }
         }
     }
@@ -1362,6 +1481,7 @@ int rr_render_frame(rr_renderer *r, const rr_frame *f, rr_image *img, rr_render_
     if (rr_glctx_make_current(r->ctx))
         return RR_EGL;
     double t0 = tm ? rr_clock_ms() : 0.0, t1 = 0.0, t2 = 0.0;
+    memset(r->triangles, 0, sizeof r->triangles);
     fit_light(r, f);
     if (r->o.shadows) {
         /* before anything is drawn: llvmpipe waits for queued drawing that uses a buffer
@@ -1430,6 +1550,7 @@ int rr_render_frame(rr_renderer *r, const rr_frame *f, rr_image *img, rr_render_
         tm->shadow_ms = t1 - t0;
         tm->main_ms = t2 - t1;
         tm->readback_ms = t3 - t2;
+        memcpy(tm->triangles, r->triangles, sizeof tm->triangles);
     }
     return RR_OK;
 }
@@ -1448,7 +1569,8 @@ int rr_render_project_at(const rr_renderer *r, const rr_frame *f, const double w
     double adj[16], v[16], p0[16], p[16], vp[16], ndc[3] = {0, 0, 0};
     main_camera(r, f, &cam, adj);
     rr_mat4_look_at(v, cam.eye, cam.target, cam.up);
-    rr_mat4_perspective(p0, cam.fovy, (double)r->o.width / (double)r->o.height, 0.25, 800.0);
+    rr_mat4_perspective(p0, cam.fovy, (double)r->o.width / (double)r->o.height, NEAR_PLANE,
+                        FAR_PLANE);
     rr_mat4_mul(p, adj, p0);
     rr_mat4_mul(vp, p, v);
     double wc = rr_mat4_project(vp, world, ndc);
