@@ -671,7 +671,7 @@ static void test_load_solve_residual(void) {
             rr_loads_warm cold;
             memset(&cold, 0, sizeof cold);
             RR_CHECK(rr_solve_loads(&m, &c, h, f0, al, ga, cd, sd, &cold, &w) == 1);
-            const double *x = cold.x[0];
+            const double *x = rr_loads_hist(&cold, 0);
             const double e = loads_residual(&m, &c, h, f0, al, ga, cd, sd, w.fz, w.J);
             worst_new = fmax(worst_new, e);
             /* the converged couples pushed in front */
@@ -686,8 +686,8 @@ static void test_load_solve_residual(void) {
                     {x[0] * (1.0 + side * 1e-3) + side * 1.0, x[1] * (1.0 - side * 1e-3) - side},
                     {x[0], x[1]},
                     {x[0] + side * 0.5, x[1] - side * 0.5}};
-                memcpy(wm.x, start, sizeof start);
-                wm.n = side < 0 ? 1 : 3; /* the newest, or the extrapolation */
+                for (int j = side < 0 ? 0 : 2; j >= 0; j--) /* the newest, or the extrapolation */
+                    rr_loads_push(&wm, start[j]);
                 rr_wheel_loads ww;
                 RR_CHECK(rr_solve_loads(&m, &c, h, f0, al, ga, cd, sd, &wm, &ww) == 1);
                 RR_CHECK(wm.n == (side < 0 ? 2 : 4));
@@ -701,9 +701,8 @@ static void test_load_solve_residual(void) {
             for (int side = -1; side <= 1; side += 2) {
                 rr_loads_warm wm;
                 memset(&wm, 0, sizeof wm);
-                wm.x[0][0] = x[0] + side * 1e-3;
-                wm.x[0][1] = x[1] - side * 0.7e-3;
-                wm.n = 1;
+                const double near[2] = {x[0] + side * 1e-3, x[1] - side * 0.7e-3};
+                rr_loads_push(&wm, near);
                 wm.solves = 8; /* a run's: the one-step acceptance applies */
                 rr_wheel_loads ww;
                 RR_CHECK(rr_solve_loads(&m, &c, h, f0, al, ga, cd, sd, &wm, &ww) == 1);

@@ -12,9 +12,10 @@
  * else x[0] + (x[1] - x[2]) (in RK4's order every other derivative lies half a step later than
  * the one before, and the change two solves back spans the same half step). Where the order
  * breaks (split steps, a countersteer's extra derivative) it is still a start near the root. */
-#define RR_LOADS_HIST 20
+#define RR_LOADS_HIST 16 /* a power of two */
 typedef struct rr_loads_warm {
-    double x[RR_LOADS_HIST][2]; /* the last converged couples (J_1, J_3), newest first */
+    double x[RR_LOADS_HIST][2]; /* the last converged couples (J_1, J_3), a ring: rr_loads_hist */
+    int head;                   /* where the newest is */
     int n;                      /* how many are set: 0 a cold start (x = 0) */
     /* The integrator's solves per step, at most (RR_LOADS_HIST - 1) / 3; 0: unknown. With
      * 3 period + 1 solves the start is the newest plus the change from the solve before,
@@ -29,6 +30,18 @@ typedef struct rr_loads_warm {
     long solves, evals, linear; /* solves, tyre evaluations, solves accepted after one step */
 } rr_loads_warm;
 
+/* The couples i solves back (0: the newest; i < n). */
+static inline const double *rr_loads_hist(const rr_loads_warm *w, int i) {
+    return w->x[(w->head - i) & (RR_LOADS_HIST - 1)];
+}
+/* Pushes converged couples in front (no copying of the older ones). */
+static inline void rr_loads_push(rr_loads_warm *w, const double x[2]) {
+    w->head = (w->head + 1) & (RR_LOADS_HIST - 1);
+    w->x[w->head][0] = x[0];
+    w->x[w->head][1] = x[1];
+    w->n += w->n < RR_LOADS_HIST;
+}
+
 /* Model constants the derivative needs at every call, computed once per run by
  * rr_model_cache_init (rr_simulate, rr_step_rk4) and valid while the model is unchanged. */
 typedef struct rr_model_cache {
@@ -41,6 +54,7 @@ typedef struct rr_model_cache {
     double mu_sum, mu_x, mu_y; /* sum mu, sum mu x, sum mu y over the unsprung masses */
     double mu_izz;             /* sum mu (x^2 + y^2) + Izz_u: their yaw inertia about the origin */
     double lc_it2[2], lc_mum[2]; /* rr_solve_loads: 1 / (2 t_a), (mu_a,l + mu_a,r) / mtot */
+    double seg_el[2], seg_iu0;   /* 3-DOF: roll-stiffness share_a / (2 t_a), 1 / u0 */
     rr_tyre_prep tyre[2];        /* prepared front and rear tyres (point into the model) */
     rr_tyre_axles_prep axles;    /* both, for the four wheels at once (points to tyre[]) */
     rr_segel_params segel;       /* the 3-DOF model's parameters (rr_segel_from_vehicle) */

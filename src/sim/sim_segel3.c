@@ -67,8 +67,8 @@ int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const double s[RR_NST
     double alpha[4], gam[4];
     gam[0] = gam[1] = gam[2] = gam[3] = veh->c_gamma * phi;
     if (m->opts.slip == RR_SLIP_PAPER) { /* eqs. 26-27 do not depend on y_i: one per axle */
-        alpha[0] = alpha[1] = rr_slip_angle(m, v, r, xi[0], yi[0], delta[0]);
-        alpha[2] = alpha[3] = rr_slip_angle(m, v, r, xi[2], yi[2], delta[2]);
+        alpha[0] = alpha[1] = (v + r * xi[0]) * mc->seg_iu0 - delta[0];
+        alpha[2] = alpha[3] = (v + r * xi[2]) * mc->seg_iu0 - delta[2];
     } else {
         for (int i = 0; i < 4; i++)
             alpha[i] = rr_slip_angle(m, v, r, xi[i], yi[i], delta[i]);
@@ -77,15 +77,13 @@ int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const double s[RR_NST
      * solved by rr_solve_loads (the derivation is in sim_internal.h) */
     double f0[4];
     const double mroll = sp->k_roll * phi + sp->c_roll * p;
-    const double share[2] = {sp->k_roll_front_share, 1.0 - sp->k_roll_front_share};
     double cd[4], sd[4]; /* the steer angles' cosines and sines */
     for (int i = 0; i < 4; i++) {
         cd[i] = cs[1 + (i >> 1)];
         sd[i] = sn[1 + (i >> 1)];
     }
     for (int ax = 0; ax < 2; ax++) {
-        double t = ax == 0 ? veh->tf : veh->tr;
-        double d_el = share[ax] * mroll / (2.0 * t); /* phi > 0: right side loaded */
+        const double d_el = mroll * mc->seg_el[ax]; /* phi > 0: right side loaded */
         for (int k = 0; k < 2; k++) {
             int i = 2 * ax + k;
             f0[i] = mc->fz0[i] + (k == 0 ? -d_el : d_el); /* rr_static_loads + elastic part */
@@ -124,8 +122,9 @@ int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const double s[RR_NST
     const double d2 = M22 - l20 * M20 - l21 * u21;
     if (!(d2 > 0))
         return RR_ENONFINITE;
+    const double i2 = 1.0 / d2; /* (the mass matrix is factored while the loads are solved) */
     const double z1 = f[1] - l10 * f[0], z2 = f[2] - l20 * f[0] - l21 * z1;
-    f[2] = z2 / d2;
+    f[2] = z2 * i2;
     f[1] = z1 * i1 - l21 * f[2];
     f[0] = f[0] * i0 - l10 * f[1] - l20 * f[2];
     const double vd = f[0], pd = f[1], rd = f[2];

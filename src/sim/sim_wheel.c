@@ -45,6 +45,9 @@ void rr_model_cache_init(const rr_model *m, rr_model_cache *c) {
     rr_tyre_prepare(&veh->tyre[1], &c->tyre[1]);
     rr_tyre_prepare_axles(&c->tyre[0], &c->tyre[1], &c->axles);
     rr_segel_from_vehicle(veh, &c->segel);
+    c->seg_el[0] = c->segel.k_roll_front_share / (2.0 * veh->tf);
+    c->seg_el[1] = (1.0 - c->segel.k_roll_front_share) / (2.0 * veh->tr);
+    c->seg_iu0 = 1.0 / m->u0;
 }
 
 /* Solves the n x n SPD system A x = b in place (b becomes x) by Cholesky. Returns RR_OK, or
@@ -166,12 +169,8 @@ static void loads_curvature(const rr_model *m, const rr_model_cache *c, rr_loads
  * residual a hundredfold. */
 /* Pushes the converged couples x in front of the warm start. */
 static void warm_push(rr_loads_warm *warm, const double x[2]) {
-    if (warm && isfinite(x[0]) && isfinite(x[1])) {
-        memmove(warm->x[1], warm->x[0], (RR_LOADS_HIST - 1) * sizeof warm->x[0]);
-        warm->x[0][0] = x[0];
-        warm->x[0][1] = x[1];
-        warm->n += warm->n < RR_LOADS_HIST;
-    }
+    if (warm && isfinite(x[0]) && isfinite(x[1]))
+        rr_loads_push(warm, x);
 }
 
 /* The couples of the load solve from the vehicle-axes forces: J_l = G_a = sum_b g[a][b] S_b,
@@ -241,20 +240,23 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
     const int couple = m->opts.load_path != RR_LOAD_PAPER;
     double x[2] = {0.0, 0.0}, dfy[4], dmz[4];
     if (couple && warm && warm->n > 0) {
-        x[0] = warm->x[0][0];
-        x[1] = warm->x[0][1];
+        const double *x0 = rr_loads_hist(warm, 0);
+        x[0] = x0[0];
+        x[1] = x0[1];
         const int p = warm->period;
         double px[2] = {x[0], x[1]};
         if (p > 0 && 3 * p < RR_LOADS_HIST && warm->n > 3 * p) {
             /* the newest plus the change from the solve before at the same stage, extrapolated
              * quadratically over the last three steps (a smooth function of the step) */
-            double(*h)[2] = warm->x;
+            const double *h1 = rr_loads_hist(warm, p - 1), *h2 = rr_loads_hist(warm, p);
+            const double *h3 = rr_loads_hist(warm, 2 * p - 1), *h4 = rr_loads_hist(warm, 2 * p);
+            const double *h5 = rr_loads_hist(warm, 3 * p - 1), *h6 = rr_loads_hist(warm, 3 * p);
             for (int a = 0; a < 2; a++)
-                px[a] += 3.0 * (h[p - 1][a] - h[p][a]) - 3.0 * (h[2 * p - 1][a] - h[2 * p][a]) +
-                         (h[3 * p - 1][a] - h[3 * p][a]);
+                px[a] += 3.0 * (h1[a] - h2[a]) - 3.0 * (h3[a] - h4[a]) + (h5[a] - h6[a]);
         } else if (warm->n >= 3) { /* the newest plus the change two solves back */
+            const double *h1 = rr_loads_hist(warm, 1), *h2 = rr_loads_hist(warm, 2);
             for (int a = 0; a < 2; a++)
-                px[a] += warm->x[1][a] - warm->x[2][a];
+                px[a] += h1[a] - h2[a];
         }
         if (isfinite(px[0]) && isfinite(px[1])) {
             x[0] = px[0];
