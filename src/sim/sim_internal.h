@@ -201,14 +201,16 @@ static inline void rr_link_couple(const rr_model *m, const rr_model_cache *c, do
  * cambers; PacejkaBook_Defaults.tir: 7.6e-4 /N, the grid maximum 3.8e-4, an eight times finer
  * grid's 3.95e-4); the acceptance needs both loads of a wheel in that band (or a lifted wheel that
  * stays lifted) and the chain-rule path, so only lean MF 6.1 sets use it. In a run 1e-12 of a 7 kN
- * axle load is 7e-9 N: steps up to ~1e-2 N pass. In the bench sine every solve takes one evaluation
- * (frozen: 85 % accepted after one step, the rest already within the tolerance at the start); the
- * residual re-evaluated at the accepted points was at most 0.14 of the tolerance (paper scenes and
- * bench). Before: one evaluation with dFy/dFz and 1.03 without per solve, the second to check the
- * residual. The four fixed-point iterations used before the Newton solve were not converged: their
- * contraction factor |dG/dS dS/dx| reaches 0.2-0.6 at large load transfer, and at the 4th iteration
- * J still changed by up to 1.1 %. The returned loads, forces and couples are those of the last
- * evaluation, or of the accepted linearisation (J = G(S) there; Fz from the x it was evaluated
+ * axle load is 7e-9 N: steps up to ~1e-2 N pass. The step is taken even from a start already
+ * within the tolerance (15-25 % of the solves; testing for it first was a mispredicted branch).
+ * In the bench sine all but 41 of 100005 solves (frozen; 3-DOF 29) take one evaluation, the
+ * fallback and a run's first solves the rest; the residual re-evaluated at the accepted points
+ * (a debug build) was at most 0.11 of the tolerance (paper scenes, bench, the scenes/ files frozen
+ * and 3-DOF). Before: one evaluation with dFy/dFz and 1.03 without per solve, the second to check
+ * the residual. The four fixed-point iterations used before the Newton solve were not converged:
+ * their contraction factor |dG/dS dS/dx| reaches 0.2-0.6 at large load transfer, and at the 4th
+ * iteration J still changed by up to 1.1 %. The returned loads, forces and couples are those of the
+ * last evaluation, or of the accepted linearisation (J = G(S) there; Fz from the x it was evaluated
  * at, |x - J| <= the tolerance). */
 #define RR_LOADS_RTOL 1e-12
 #define RR_LOADS_MAXIT 20

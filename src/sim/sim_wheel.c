@@ -299,7 +299,12 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
         const double R[2] = {x[0] - w->J[0], x[1] - w->J[2]};
         w->res[0] = R[0];
         w->res[1] = R[1];
-        if (fabs(R[0]) <= tol[0] && fabs(R[1]) <= tol[1]) {
+        /* in a run the step below is taken even from a start within the tolerance (one_step
+         * accepts its end): the test at the start would be a branch the processor mispredicts
+         * on one solve in four to six */
+        const int within = fabs(R[0]) <= tol[0] && fabs(R[1]) <= tol[1];
+        const int linear = chain && warm && warm->solves >= 8;
+        if (within && !linear) {
             w->converged = 1;
             warm_push(warm, x); /* for the next solve's start */
             break;
@@ -338,11 +343,18 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
         }
         const double dx[2] = {-(jac[1][1] * R[0] - jac[0][1] * R[1]) * idet,
                               -(jac[0][0] * R[1] - jac[1][0] * R[0]) * idet};
+        const double xs[2] = {x[0], x[1]};
         x[0] += dx[0];
         x[1] += dx[1];
-        if (chain && warm && warm->solves >= 8 &&
-            one_step(m, c, g, f0, tol, dx, x, dfy, dmz, cd, sd, warm, w))
-            break; /* the step's linearisation is within the tolerance: no evaluation at x */
+        if (linear) {
+            if (one_step(m, c, g, f0, tol, dx, x, dfy, dmz, cd, sd, warm, w))
+                break;    /* the step's linearisation is within the tolerance: no evaluation at x */
+            if (within) { /* the start was (w still holds its evaluation) */
+                w->converged = 1;
+                warm_push(warm, xs);
+                break;
+            }
+        }
         if (newton)
             last = fmax(fabs(R[0]) / tol[0], fabs(R[1]) / tol[1]);
     }
