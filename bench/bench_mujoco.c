@@ -439,9 +439,15 @@ int main(int argc, char **argv) {
     if (lod_px >= 0.0)
         rr_render_set_lod(rr_replay_painter_renderer(p), lod_px);
     const rr_render_info *ri = rr_renderer_info(rr_replay_painter_renderer(p));
-    printf("  rollreplay: %s, %d + %d triangles (levels of detail %d + %d, lod %g px), %s\n",
-           ri->device, ri->body_triangles, ri->wheel_triangles, ri->lod_levels[0],
-           ri->lod_levels[1], ri->lod_px, ri->gl_renderer);
+    printf("  rollreplay: %s, %d + %d triangles, lod %g px, %s\n", ri->device, ri->body_triangles,
+           ri->wheel_triangles, ri->lod_px, ri->gl_renderer);
+    for (int k = 0; k < 2; k++) {
+        printf("    %s levels of detail:", k ? "wheel" : "body");
+        for (int i = 0; i < ri->lod_levels[k]; i++)
+            printf(" %d (%.2g mm, %.2g cm2)", ri->lod_triangles[k][i], 1e3 * ri->lod_error_m[k][i],
+                   1e4 * ri->lod_shade_m2[k][i]);
+        printf("\n");
+    }
     mj_side mj;
     if (!mj_open(&mj, out)) {
         mj_close(&mj);

@@ -259,11 +259,13 @@ typedef struct lod_keep_ctx {
     int cull;
 } lod_keep_ctx;
 
-static int lod_keep(const unsigned *idx, size_t n, void *user) {
+static int lod_keep(const float *vert, size_t nverts, const unsigned *idx, size_t n, void *user) {
     const lod_keep_ctx *k = user;
     if (!k->cull)
         return 1;
     rr_mesh lv = *k->m;
+    lv.vert = (float *)vert;
+    lv.nverts = (int)nverts;
     lv.index = (unsigned *)idx;
     lv.ntris = (int)(n / 3);
     return mesh_closed_outward(&lv);
@@ -281,8 +283,9 @@ static int upload_mesh(gpu_mesh *g, const rr_mesh *m) {
     glBindVertexArray(g->vao);
     glGenBuffers(1, &g->vbo);
     glBindBuffer(GL_ARRAY_BUFFER, g->vbo);
-    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)((size_t)m->nverts * 9 * sizeof(float)), m->vert,
-                 GL_STATIC_DRAW);
+    /* the mesh's vertices first (level 0 draws them as before), then any of the levels' own */
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(g->lod.nverts * 9 * sizeof(float)),
+                 g->lod.vert ? g->lod.vert : m->vert, GL_STATIC_DRAW);
     glGenBuffers(1, &g->ebo);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g->ebo);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, (GLsizeiptr)(g->lod.nindex * sizeof(unsigned)),
@@ -291,7 +294,9 @@ static int upload_mesh(gpu_mesh *g, const rr_mesh *m) {
     g->nidx = (GLsizei)(m->ntris * 3);
     glBindVertexArray(0);
     free(g->lod.index);
+    free(g->lod.vert);
     g->lod.index = NULL;
+    g->lod.vert = NULL;
     return RR_OK;
 }
 

@@ -2,6 +2,7 @@
  * (render_lod.h). Each level is simplified from the full mesh (not from the level before), so its
  * error is measured against what the file holds. No GL here. */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -13,6 +14,9 @@
  * is 22 cm, more than a pixel of any view in which the body is still drawn) or this size */
 #define LOD_MAX_REL_ERROR 0.05f
 #define LOD_MIN_TRIANGLES 48
+/* points where the normals of neighbouring vertices differ by more than this are kept: the
+ * level's shading stays (locked_positions) */
+#define LOD_LOCK_ANGLE (10.0 * 0.017453292519943295)
 /* a normal turned by more than this changes the shading visibly (a highlight moves, a lit face
  * darkens): the surface where a level does so is its shading area */
 #define LOD_SHADE_ANGLE (10.0 * 0.017453292519943295)
@@ -244,17 +248,207 @@ static int measure_level(const float *vert, size_t nverts, size_t stride, const 
     return 0;
 }
 
+/* The positions meshoptimizer simplifies: the mesh's, and two more copies of each point where
+ * the surface turns its normal fast (any edge from the point, or two vertices at it, whose
+ * normals differ by more than LOD_LOCK_ANGLE: creases, fillets, small features). meshoptimizer
+ * 0.18 (no vertex lock of its own) keeps a point with more than two vertices at it where it is,
+ * so such points stay and with them the shading there; the flat and gently curved rest is what
+ * the levels simplify. Returns the positions (3 floats a vertex) and their count, or NULL. */
+static float *locked_positions(const float *vert, size_t nverts, size_t stride,
+                               const unsigned *index, size_t nindex, size_t *nout) {
+    unsigned *pid = malloc((nverts ? nverts : 1) * sizeof *pid);
+    float *pos = malloc((nverts ? nverts : 1) * 3 * sizeof *pos);
+    unsigned char *lock = calloc(nverts ? nverts : 1, 1);
+    float *out = NULL;
+    if (!pid || !pos || !lock)
+        goto done;
+    for (size_t k = 0; k < nverts; k++)
+        memcpy(pos + 3 * k, vert + k * stride, 3 * sizeof(float));
+    /* pid: the point's number (0 .. np - 1) */
+    size_t np = meshopt_generateVertexRemap(pid, NULL, nverts, pos, nverts, 3 * sizeof(float));
+    unsigned *first = malloc((nverts ? nverts : 1) * sizeof *first);
+    if (!first)
+        goto done;
+    for (size_t k = 0; k < nverts; k++)
+        first[k] = UINT32_MAX;
+    for (size_t k = 0; k < nverts; k++)
+        if (first[pid[k]] == UINT32_MAX)
+            first[pid[k]] = (unsigned)k;
+    const double cl = cos(LOD_LOCK_ANGLE);
+#define NDOT(a, b)                                                                                 \
+    ((double)vert[(size_t)(a)*stride + 3] * vert[(size_t)(b)*stride + 3] +                         \
+     (double)vert[(size_t)(a)*stride + 4] * vert[(size_t)(b)*stride + 4] +                         \
+     (double)vert[(size_t)(a)*stride + 5] * vert[(size_t)(b)*stride + 5])
+    for (size_t k = 0; k < nverts; k++) /* two vertices at one point with other normals */
+        if (NDOT(k, first[pid[k]]) < cl)
+            lock[pid[k]] = 1;
+    for (size_t t = 0; t + 2 < nindex; t += 3)
+        for (int e = 0; e < 3; e++) {
+            unsigned a = index[t + (size_t)e], b = index[t + (size_t)(e + 1) % 3];
+            if (NDOT(a, b) < cl)
+                lock[pid[a]] = lock[pid[b]] = 1;
+        }
+#undef NDOT
+    size_t nl = 0;
+    for (size_t k = 0; k < np; k++)
+        nl += lock[k];
+    out = malloc((nverts + 2 * nl + 1) * 3 * sizeof *out);
+    if (out) {
+        memcpy(out, pos, nverts * 3 * sizeof *out);
+        size_t m = nverts;
+        for (size_t k = 0; k < np; k++)
+            if (lock[k])
+                for (int c = 0; c < 2; c++, m++)
+                    memcpy(out + 3 * m, pos + 3 * (size_t)first[k], 3 * sizeof *out);
+        *nout = m;
+    }
+    free(first);
+done:
+    free(pid);
+    free(pos);
+    free(lock);
+    return out;
+}
+
 void render_lod_free(render_lod *c) {
     if (!c)
         return;
     free(c->index);
+    free(c->vert);
     memset(c, 0, sizeof *c);
 }
 
+/* ---------------------------------------------------------------- meshes split at every face
+ * A mesh whose faces have vertices of their own (an STL file with its facet normals: every
+ * point has a vertex per face) gives meshoptimizer no edge to collapse (a point with more than
+ * two vertices stays). Its levels are simplified on the points instead (pts, np, the triangles
+ * as point numbers in pidx), and each corner of a level's triangle gets a vertex of its own: the
+ * point, the normal averaged over the mesh's vertices at that point whose normals lie within
+ * LOD_SMOOTH_ANGLE of the new face's (the facets a flat-shaded curve is made of; not those across
+ * a crease) and the colour of the best agreeing one. */
+#define LOD_SMOOTH_ANGLE (30.0 * 0.017453292519943295)
+
+typedef struct welded {
+    size_t np;
+    float *pts;       /* np * 3 */
+    unsigned *pidx;   /* nindex: the triangles as points */
+    unsigned *vstart; /* np + 1: the mesh's vertices at each point, in vlist */
+    unsigned *vlist;
+} welded;
+
+static void welded_free(welded *w) {
+    free(w->pts);
+    free(w->pidx);
+    free(w->vstart);
+    free(w->vlist);
+    memset(w, 0, sizeof *w);
+}
+
+static int welded_build(const float *vert, size_t nverts, size_t stride, const unsigned *index,
+                        size_t nindex, welded *w) {
+    memset(w, 0, sizeof *w);
+    unsigned *pid = malloc((nverts ? nverts : 1) * sizeof *pid);
+    float *pos = malloc((nverts ? nverts : 1) * 3 * sizeof *pos);
+    if (!pid || !pos) {
+        free(pid);
+        free(pos);
+        return -1;
+    }
+    for (size_t k = 0; k < nverts; k++)
+        memcpy(pos + 3 * k, vert + k * stride, 3 * sizeof(float));
+    w->np = meshopt_generateVertexRemap(pid, NULL, nverts, pos, nverts, 3 * sizeof(float));
+    w->pts = malloc((w->np ? w->np : 1) * 3 * sizeof *w->pts);
+    w->pidx = malloc((nindex ? nindex : 1) * sizeof *w->pidx);
+    w->vstart = calloc(w->np + 2, sizeof *w->vstart);
+    w->vlist = malloc((nverts ? nverts : 1) * sizeof *w->vlist);
+    if (!w->pts || !w->pidx || !w->vstart || !w->vlist) {
+        free(pid);
+        free(pos);
+        welded_free(w);
+        return -1;
+    }
+    for (size_t k = 0; k < nverts; k++) {
+        memcpy(w->pts + 3 * (size_t)pid[k], pos + 3 * k, 3 * sizeof(float));
+        w->vstart[pid[k] + 2]++;
+    }
+    for (size_t i = 0; i < nindex; i++)
+        w->pidx[i] = pid[index[i]];
+    for (size_t p = 0; p < w->np; p++)
+        w->vstart[p + 2] += w->vstart[p + 1];
+    for (size_t k = 0; k < nverts; k++)
+        w->vlist[w->vstart[pid[k] + 1]++] = (unsigned)k;
+    free(pid);
+    free(pos);
+    return 0;
+}
+
+/* the level's triangles (got point numbers in dst) as vertices of their own, appended to *ext
+ * (next free vertex number base + *next): their indices replace dst. Returns 0, -1 out of memory */
+static int welded_corners(const welded *w, const float *vert, size_t stride, unsigned *dst,
+                          size_t got, size_t base, float **ext, size_t *next, size_t *cap) {
+    if (*next + got > *cap) {
+        size_t nc = (*next + got) * 2;
+        float *e = realloc(*ext, nc * stride * sizeof *e);
+        if (!e)
+            return -1;
+        *ext = e;
+        *cap = nc;
+    }
+    const double cs = cos(LOD_SMOOTH_ANGLE);
+    for (size_t t = 0; t + 2 < got; t += 3) {
+        const float *q[3] = {w->pts + 3 * (size_t)dst[t], w->pts + 3 * (size_t)dst[t + 1],
+                             w->pts + 3 * (size_t)dst[t + 2]};
+        double u[3], v[3], fn[3], l;
+        for (int a = 0; a < 3; a++) {
+            u[a] = (double)q[1][a] - q[0][a];
+            v[a] = (double)q[2][a] - q[0][a];
+        }
+        fn[0] = u[1] * v[2] - u[2] * v[1];
+        fn[1] = u[2] * v[0] - u[0] * v[2];
+        fn[2] = u[0] * v[1] - u[1] * v[0];
+        l = sqrt(fn[0] * fn[0] + fn[1] * fn[1] + fn[2] * fn[2]);
+        for (int a = 0; a < 3; a++)
+            fn[a] = l > 0.0 ? fn[a] / l : 0.0;
+        for (int c = 0; c < 3; c++) {
+            unsigned p = dst[t + (size_t)c];
+            double nn[3] = {0, 0, 0}, best = -2.0;
+            unsigned bv = w->vlist[w->vstart[p]];
+            for (unsigned j = w->vstart[p]; j < w->vstart[p + 1]; j++) {
+                const float *vv = vert + (size_t)w->vlist[j] * stride;
+                double d = fn[0] * vv[3] + fn[1] * vv[4] + fn[2] * vv[5];
+                if (d > best) {
+                    best = d;
+                    bv = w->vlist[j];
+                }
+                if (d >= cs)
+                    for (int a = 0; a < 3; a++)
+                        nn[a] += vv[3 + a];
+            }
+            const float *src = vert + (size_t)bv * stride;
+            double ln = sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+            float *o = *ext + *next * stride;
+            memcpy(o, src, stride * sizeof(float));
+            memcpy(o, q[c], 3 * sizeof(float));
+            if (ln > 0.0)
+                for (int a = 0; a < 3; a++)
+                    o[3 + a] = (float)(nn[a] / ln);
+            dst[t + (size_t)c] = (unsigned)(base + *next);
+            (*next)++;
+        }
+    }
+    return 0;
+}
+
 int render_lod_build(const float *vert, size_t nverts, size_t stride, const unsigned *index,
-                     size_t nindex, int (*keep)(const unsigned *idx, size_t n, void *user),
+                     size_t nindex,
+                     int (*keep)(const float *vert, size_t nverts, const unsigned *idx, size_t n,
+                                 void *user),
                      void *user, render_lod *c) {
     memset(c, 0, sizeof *c);
+    welded wd = {0, NULL, NULL, NULL, NULL};
+    float *ext = NULL; /* the welded levels' vertices: the mesh's, then their own */
+    size_t next = 0, ecap = 0;
+    int weld = 0;
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (size_t k = 0; k < nverts; k++)
         for (int a = 0; a < 3; a++) {
@@ -297,25 +491,68 @@ int render_lod_build(const float *vert, size_t nverts, size_t stride, const unsi
     c->count[0] = nindex;
     size_t used = nindex, prev = nindex;
     const float scale = nverts ? meshopt_simplifyScale(vert, nverts, stride * sizeof(float)) : 0.0f;
+    size_t nlpos = 0;
+    float *lpos = locked_positions(vert, nverts, stride, index, nindex, &nlpos);
+    if (!lpos) {
+        free(all);
+        free(tmp);
+        free(varea);
+        return RR_ENOMEM;
+    }
     double last_err = 0.0, last_ang = 0.0;
+    int fail = 0;
     while (c->n < RR_RENDER_LOD_MAX && prev / 3 >= 2 * LOD_MIN_TRIANGLES && scale > 0.0f) {
         size_t target = (prev / 2) / 3 * 3;
         float err = 0.0f;
-        size_t got = meshopt_simplify(tmp, index, nindex, vert, nverts, stride * sizeof(float),
-                                      target, LOD_MAX_REL_ERROR, 0, &err);
-        if (got == 0 || got > prev - prev / 8) /* no real step: the error bound or topology */
-            break;
-        meshopt_optimizeVertexCache(tmp, tmp, got, nverts);
-        prev = got; /* the next level halves this one even when this one is refused */
-        if (keep && !keep(tmp, got, user))
+        size_t got;
+        if (!weld)
+            got = meshopt_simplify(tmp, index, nindex, lpos, nlpos, 3 * sizeof(float), target,
+                                   LOD_MAX_REL_ERROR, 0, &err);
+        else
+            got = meshopt_simplify(tmp, wd.pidx, nindex, wd.pts, wd.np, 3 * sizeof(float), target,
+                                   LOD_MAX_REL_ERROR, 0, &err);
+        if (got == 0 || got > prev - prev / 8) { /* no real step: the error bound or topology */
+            /* the mesh's own first level failed: a mesh split at every face? its points */
+            if (weld || c->n > 1 || prev != nindex)
+                break;
+            if (welded_build(vert, nverts, stride, index, nindex, &wd)) {
+                fail = 1;
+                break;
+            }
+            weld = 1;
+            if (wd.np * 2 > nverts) /* not split at its faces: nothing to gain */
+                break;
+            ecap = nverts + nindex;
+            ext = malloc(ecap * stride * sizeof *ext);
+            if (!ext) {
+                fail = 1;
+                break;
+            }
+            memcpy(ext, vert, nverts * stride * sizeof *ext);
+            next = nverts;
             continue;
+        }
+        prev = got; /* the next level halves this one even when this one is refused */
+        if (weld) {
+            size_t base = 0;
+            if (welded_corners(&wd, vert, stride, tmp, got, base, &ext, &next, &ecap)) {
+                fail = 1;
+                break;
+            }
+        }
+        const float *lv = weld ? ext : vert;
+        const size_t nlv = weld ? next : nverts;
+        meshopt_optimizeVertexCache(tmp, tmp, got, nlv);
+        if (keep && !keep(lv, nlv, tmp, got, user)) {
+            if (weld)
+                next -= got; /* the level's own vertices go too */
+            continue;
+        }
         double dist = 0.0, ang = 0.0;
-        if (measure_level(vert, nverts, stride, index, nindex, tmp, got / 3, lo, hi, varea, &dist,
+        if (measure_level(lv, nlv, stride, index, nindex, tmp, got / 3, lo, hi, varea, &dist,
                           &ang)) {
-            free(tmp);
-            free(all);
-            free(varea);
-            return RR_ENOMEM;
+            fail = 1;
+            break;
         }
         double e = fmax(fmax((double)err * (double)scale, dist), last_err);
         double na = fmax(ang, last_ang);
@@ -331,8 +568,20 @@ int render_lod_build(const float *vert, size_t nverts, size_t stride, const unsi
     }
     free(tmp);
     free(varea);
+    free(lpos);
+    welded_free(&wd);
+    if (fail) {
+        free(ext);
+        free(all);
+        memset(c, 0, sizeof *c);
+        return RR_ENOMEM;
+    }
     c->index = all;
     c->nindex = used;
+    c->vert = ext; /* NULL: the levels index the mesh's own vertices */
+    c->nverts = ext ? next : nverts;
+    if (!ext)
+        c->nverts = nverts;
     return RR_OK;
 }
 

@@ -23,14 +23,20 @@ typedef struct render_lod {
                                            * by more than 10 degrees), mesh units squared */
     unsigned *index;                      /* all levels, level 0 first (a copy of the mesh's) */
     size_t nindex;
+    float *vert;   /* NULL: the levels index the mesh's vertices; else the mesh's vertices then
+                    * the levels' own (a mesh split at every face, render_lod.c) */
+    size_t nverts; /* vertices the levels index */
     double centre[3], radius; /* bounding sphere (the box's centre, half diagonal) */
 } render_lod;
 
-/* Builds the chain of mesh m (vertices of stride floats, positions first). keep(level indices,
- * count, user), nullable, may refuse a level (the winding check: a level that could not be culled
- * like the mesh is dropped). Returns RR_OK or RR_ENOMEM (then c is empty). */
+/* Builds the chain of mesh m (vertices of stride floats: position, normal, ...). keep(vertices,
+ * their count, level indices, count, user), nullable, may refuse a level (the winding check: a
+ * level that could not be culled like the mesh is dropped). Returns RR_OK or RR_ENOMEM (then c is
+ * empty). */
 int render_lod_build(const float *vert, size_t nverts, size_t stride, const unsigned *index,
-                     size_t nindex, int (*keep)(const unsigned *idx, size_t n, void *user),
+                     size_t nindex,
+                     int (*keep)(const float *vert, size_t nverts, const unsigned *idx, size_t n,
+                                 void *user),
                      void *user, render_lod *c);
 void render_lod_free(render_lod *c);
 
