@@ -14,6 +14,8 @@
  * is 22 cm, more than a pixel of any view in which the body is still drawn) or this size */
 #define LOD_MAX_REL_ERROR 0.05f
 #define LOD_MIN_TRIANGLES 48
+/* vertices of the full mesh each level is measured at, at most */
+#define LOD_MEASURE_MAX 24576
 /* points where the normals of neighbouring vertices differ by more than this are kept: the
  * level's shading stays (locked_positions) */
 #define LOD_LOCK_ANGLE (10.0 * 0.017453292519943295)
@@ -58,7 +60,10 @@ static int grid_build(lod_grid *g, const float *vert, size_t stride, const doubl
                       const double hi[3], const unsigned *idx, size_t ntri) {
     memset(g, 0, sizeof *g);
     double ext = fmax(hi[0] - lo[0], fmax(hi[1] - lo[1], hi[2] - lo[2]));
-    g->cell = ext / 48.0 > 0.0 ? ext / 48.0 : 1.0;
+    /* about 2 cbrt(triangles) cells along the longest side (a few triangles a cell on a surface),
+     * 16 to 128 */
+    double cells = fmin(128.0, fmax(16.0, floor(2.0 * cbrt((double)ntri))));
+    g->cell = ext / cells > 0.0 ? ext / cells : 1.0;
     size_t ncell = 1;
     for (int a = 0; a < 3; a++) {
         g->lo[a] = lo[a];
@@ -155,11 +160,11 @@ static double closest_on_tri(const double p[3], const double a[3], const double 
  * to p (*d2min) with pass 0; with pass 1 the best normal agreement (*cmax, cosine with n) of
  * those within near of p */
 static void visit(const lod_grid *g, const float *vert, size_t stride, const unsigned *idx,
-                  const int c[3], int r0, int r1, const double p[3], const double n[3], int pass,
-                  double near, double *d2min, double *cmax) {
-    for (int z = c[2] - r1; z <= c[2] + r1; z++)
-        for (int y = c[1] - r1; y <= c[1] + r1; y++)
-            for (int x = c[0] - r1; x <= c[0] + r1; x++) {
+                  const int c[3], int r0, const int lo[3], const int hi[3], const double p[3],
+                  const double n[3], int pass, double near, double *d2min, double *cmax) {
+    for (int z = lo[2]; z <= hi[2]; z++)
+        for (int y = lo[1]; y <= hi[1]; y++)
+            for (int x = lo[0]; x <= hi[0]; x++) {
                 if (x < 0 || y < 0 || z < 0 || x >= g->n[0] || y >= g->n[1] || z >= g->n[2])
                     continue;
                 int ring = abs(x - c[0]);
@@ -210,35 +215,68 @@ static int measure_level(const float *vert, size_t nverts, size_t stride, const 
     }
     double dmax = 0.0, amax = 0.0;
     const double cos_lim = cos(LOD_SHADE_ANGLE);
+    /* a large mesh is measured at every step-th of its vertices (in index order; the area they
+     * stand for scaled by step): the build stays within a few hundred milliseconds */
+    size_t nused = 0, ord = 0;
+    for (size_t i = 0; i < nfull; i++)
+        if (!seen[full[i]]) {
+            seen[full[i]] = 1;
+            nused++;
+        }
+    memset(seen, 0, nverts);
+    const size_t step =
+        nused > LOD_MEASURE_MAX ? (nused + LOD_MEASURE_MAX - 1) / LOD_MEASURE_MAX : 1;
     for (size_t i = 0; i < nfull; i++) {
         unsigned v = full[i];
         if (seen[v])
             continue;
         seen[v] = 1;
+        if (ord++ % step)
+            continue;
         const float *pv = vert + (size_t)v * stride;
         double p[3] = {pv[0], pv[1], pv[2]}, n[3] = {pv[3], pv[4], pv[5]};
         int c[3] = {cell_of(&g, p, 0), cell_of(&g, p, 1), cell_of(&g, p, 2)};
         /* rings of cells until no unseen triangle can be closer than the closest */
-        double d2 = INFINITY, cmax = -1.0;
-        int ring = 0;
-        for (; ring < 64; ring++) {
-            visit(&g, vert, stride, idx, c, ring, ring, p, n, 0, 0.0, &d2, &cmax);
-            if (d2 < INFINITY && sqrt(d2) <= ring * g.cell)
+        double d2 = INFINITY, cmax = -1.0, margin = INFINITY;
+        for (int a = 0; a < 3; a++) { /* p's distance to its own cell's faces */
+            double o = p[a] - (g.lo[a] + c[a] * g.cell);
+            margin = fmin(margin, fmin(o, g.cell - o));
+        }
+        margin = fmax(margin, 0.0);
+        for (int ring = 0; ring < 64; ring++) {
+            int clo[3], chi[3];
+            for (int a = 0; a < 3; a++) {
+                clo[a] = c[a] - ring;
+                chi[a] = c[a] + ring;
+            }
+            visit(&g, vert, stride, idx, c, ring, clo, chi, p, n, 0, 0.0, &d2, &cmax);
+            if (d2 < INFINITY && sqrt(d2) <= ring * g.cell + margin)
                 break;
         }
         if (!(d2 < INFINITY))
             continue;
         /* the normal: the best agreeing of the triangles within twice the distance (and 1e-3
-         * of a cell): a crease's two sides, an edge both share */
+         * of a cell): a crease's two sides, an edge both share; the cells that box reaches */
         double near = 2.0 * sqrt(d2) + 1e-3 * g.cell;
-        int reach = (int)ceil(near / g.cell) + 1;
-        visit(&g, vert, stride, idx, c, 0, reach, p, n, 1, near, &d2, &cmax);
+        {
+            double plo[3], phi[3];
+            int clo[3], chi[3];
+            for (int a = 0; a < 3; a++) {
+                plo[a] = p[a] - near;
+                phi[a] = p[a] + near;
+            }
+            for (int a = 0; a < 3; a++) {
+                clo[a] = cell_of(&g, plo, a);
+                chi[a] = cell_of(&g, phi, a);
+            }
+            visit(&g, vert, stride, idx, c, 0, clo, chi, p, n, 1, near, &d2, &cmax);
+        }
         dmax = fmax(dmax, sqrt(d2));
         /* the vertex's weight falls linearly across its triangles: of their area (3 varea),
          * the part where the turned normal still counts is (1 - LOD_SHADE_ANGLE / angle)^2 */
         if (cmax < cos_lim) {
             double f = 1.0 - LOD_SHADE_ANGLE / acos(fmax(-1.0, cmax));
-            amax += 3.0 * varea[v] * f * f;
+            amax += 3.0 * varea[v] * f * f * (double)step;
         }
     }
     free(seen);
