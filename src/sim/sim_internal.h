@@ -206,12 +206,18 @@ static inline void rr_link_couple(const rr_model *m, const rr_model_cache *c, do
  * In the bench sine all but 41 of 100005 solves (frozen; 3-DOF 29) take one evaluation, the
  * fallback and a run's first solves the rest; the residual re-evaluated at the accepted points
  * (a debug build) was at most 0.11 of the tolerance (paper scenes, bench, the scenes/ files frozen
- * and 3-DOF). Before: one evaluation with dFy/dFz and 1.03 without per solve, the second to check
- * the residual. The four fixed-point iterations used before the Newton solve were not converged:
- * their contraction factor |dG/dS dS/dx| reaches 0.2-0.6 at large load transfer, and at the 4th
- * iteration J still changed by up to 1.1 %. The returned loads, forces and couples are those of the
- * last evaluation, or of the accepted linearisation (J = G(S) there; Fz from the x it was evaluated
- * at, |x - J| <= the tolerance). */
+ * and 3-DOF). A chord step from the start with a stale Jacobian (the slopes of the run's last
+ * chain-rule evaluation, a plain evaluation at x0, the bound widened by each wheel's slope error K
+ * |Fz - Fz~| + K_alpha |alpha - alpha~| + K_gamma |gamma - gamma~| times |dz|, mixed derivatives
+ * measured per run: 30 and 3.4 /rad) was tried (issue 16, branch wip/sim5-chord): the RK4 stages
+ * at a new time move alpha by ~3e-4 rad and miss by ~1e-5 N (frozen), so only the other half of
+ * the solves passed, saving ~30 ns per step against ~55 ns of bookkeeping and scan: no gain.
+ * Before: one evaluation with dFy/dFz and 1.03 without per solve, the second to check the residual.
+ * The four fixed-point iterations used before the Newton solve were not converged: their
+ * contraction factor |dG/dS dS/dx| reaches 0.2-0.6 at large load transfer, and at the 4th iteration
+ * J still changed by up to 1.1 %. The returned loads, forces and couples are those of the last
+ * evaluation, or of the accepted linearisation (J = G(S) there; Fz from the x it was evaluated at,
+ * |x - J| <= the tolerance). */
 #define RR_LOADS_RTOL 1e-12
 #define RR_LOADS_MAXIT 20
 typedef struct rr_wheel_loads {

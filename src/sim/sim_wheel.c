@@ -120,25 +120,35 @@ static int tyre_forces4_dfz(const rr_model *m, const rr_model_cache *c, const do
  * -90..90 deg: every sin(gamma)), the second derivative a central difference of the chain-rule
  * dFy/dFz (step 1e-4 Fz). The factor 2 covers what lies between the grid points: the grid's
  * maximum for PacejkaBook_Defaults.tir is 3.82e-4 /N (at 2 Fz0', gamma -90 deg), a 64 x 65 x 9
- * grid's 3.92e-4 and a 128 x 129 x 17 grid's 3.95e-4 (at gamma = 0 at most 1.3e-4). About
- * 0.35 ms, once per run. -1 where the tyre is not on the chain-rule path. */
+ * grid's 3.92e-4 and a 128 x 129 x 17 grid's 3.95e-4 (at gamma = 0 at most 1.3e-4). With the
+ * same tyre on both axles each call takes four loads (952 calls): 0.14 ms once per run (two
+ * loads per call and pow in the loop: 0.31 ms, the same K). -1 where the tyre is not on the
+ * chain-rule path. */
 static void loads_curvature(const rr_model *m, const rr_model_cache *c, rr_loads_warm *w) {
     enum { NZ = 16, NA = 17, NG = 7 };
-    double kmax[2] = {0.0, 0.0};
+    double kmax[2] = {0.0, 0.0}, zg[NZ][2];
     for (int a = 0; a < 2; a++) {
         w->kz_lo[a] = 0.01 * c->tyre[a].fz0p;
         w->kz_hi[a] = 4.0 * c->tyre[a].fz0p;
+        for (int iz = 0; iz < NZ; iz++)
+            zg[iz][a] = w->kz_lo[a] * pow(400.0, iz / (double)(NZ - 1));
     }
+    /* the same tyre on both axles (the same lane constants and band): four loads per call, each
+     * on the side it has otherwise (the same values lane by lane), half the calls */
+    int same = w->kz_lo[0] == w->kz_lo[1];
+    for (int k = 0; k < RR_TYRE_AXLES_NK && same; k++)
+        same = !memcmp(&c->axles.k[k][0], &c->axles.k[k][2], 2 * sizeof(double));
+    const int zstep = same ? 4 : 2;
     for (int ig = 0; ig < NG; ig++) {
         for (int ia = 0; ia < NA; ia++) {
             const double g = -0.5 * RR_PI + RR_PI * ig / (NG - 1);
             const double al = -1.56 + 3.12 * ia / (NA - 1);
             const double alpha[2] = {al, al}, gamma[2] = {g, g};
-            for (int iz = 0; iz < NZ; iz += 2) { /* left and right wheel: two loads per call */
+            for (int iz = 0; iz < NZ; iz += zstep) { /* a left and a right wheel's load each */
                 double z[4], dfy[2][4], dmz[4];
                 rr_tyre_force f[4];
                 for (int i = 0; i < 4; i++)
-                    z[i] = w->kz_lo[i >> 1] * pow(400.0, (iz + (i & 1)) / (double)(NZ - 1));
+                    z[i] = same ? zg[iz + i][0] : zg[iz + (i & 1)][i >> 1];
                 for (int sg = 0; sg < 2; sg++) {
                     double fz[4];
                     for (int i = 0; i < 4; i++)
@@ -156,6 +166,8 @@ static void loads_curvature(const rr_model *m, const rr_model_cache *c, rr_loads
             }
         }
     }
+    if (same) /* both axles' lanes held loads of the one tyre */
+        kmax[0] = kmax[1] = fmax(kmax[0], kmax[1]);
     for (int a = 0; a < 2; a++)
         w->kfy[a] = kmax[a] > 0.0 && isfinite(kmax[a]) ? 2.0 * kmax[a] : -1.0;
 }
