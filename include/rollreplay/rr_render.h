@@ -117,8 +117,10 @@ typedef struct rr_render_opts {
     double lod_px; /* level of detail (docs/rendering.md): each draw of the body and the wheels
                     * (shadow pass, main view, inset, ghost) takes the coarsest simplified level
                     * whose geometric error, projected at the nearest point of the mesh's
-                    * bounding sphere, is at most lod_px pixels (shadow map texels); default
-                    * RR_RENDER_LOD_PX; 0: off, the meshes as loaded in every draw */
+                    * bounding sphere, is at most lod_px pixels (shadow map texels) and, in
+                    * the shaded views, whose surface shaded differently (normals turned by
+                    * more than 10 degrees) covers at most a pixel; default RR_RENDER_LOD_PX;
+                    * 0: off, the meshes as loaded in every draw */
 } rr_render_opts;
 
 /* the default screen-space error of the level of detail, pixels (docs/rendering.md) */
