@@ -1,6 +1,7 @@
 /* test_render_cli.c - "rollreplay render" end to end at 320x180: a partial-columns trajectory
  * renders (and frames.json says what was missing), existing frames are refused without --force,
- * two renders give byte-identical frames, a missing or unreadable mesh is exit status 2.
+ * two renders give byte-identical frames, --lod is recorded, checked and refused on resume when
+ * it changed, a missing or unreadable mesh is exit status 2.
  * argv[1] is the rollreplay executable. */
 #include <stdio.h>
 #include <stdlib.h>
@@ -105,6 +106,40 @@ int main(int argc, char **argv) {
     RR_CHECK(run(args) == 0);
     snprintf(frame0, sizeof frame0, "%s/a/frames/frame_000002.png", dir);
     RR_CHECK(file_size(frame0) == -1);
+    /* --lod: recorded in frames.json, 0 draws every triangle (other bytes than the default's
+     * level of detail would be allowed, the same bytes twice are required), out of range is
+     * refused, and a resume with another bound is refused by name */
+    snprintf(args, sizeof args, "'%s' -o '%s/l0' --fps 10 --time 0:0.2 --lod 0", csv, dir);
+    RR_CHECK(run(args) == 0);
+    snprintf(json, sizeof json, "%s/l0/frames.json", dir);
+    js = slurp(json, &n);
+    RR_CHECK(js && strstr(js, "\"lod_px\": 0.0") != NULL);
+    free(js);
+    snprintf(json, sizeof json, "%s/a/frames.json", dir);
+    js = slurp(json, &n);
+    RR_CHECK(js && strstr(js, "\"lod_px\": 0.5") != NULL);
+    free(js);
+    snprintf(args, sizeof args, "'%s' -o '%s/l1' --fps 10 --time 0:0.2 --lod 0", csv, dir);
+    RR_CHECK(run(args) == 0);
+    for (int j = 0; j < 3; j++) {
+        char pa[1300], pb[1300];
+        snprintf(pa, sizeof pa, "%s/l0/frames/frame_%06d.png", dir, j);
+        snprintf(pb, sizeof pb, "%s/l1/frames/frame_%06d.png", dir, j);
+        long na = 0, nb = 0;
+        char *ba = slurp(pa, &na), *bb = slurp(pb, &nb);
+        RR_CHECK(ba && bb && na == nb && memcmp(ba, bb, (size_t)na) == 0);
+        free(ba);
+        free(bb);
+    }
+    snprintf(args, sizeof args, "'%s' -o '%s/l2' --lod -1", csv, dir);
+    RR_CHECK(run(args) == 2);
+    snprintf(args, sizeof args, "'%s' -o '%s/l2' --lod 0.5px", csv, dir);
+    RR_CHECK(run(args) == 2);
+    snprintf(cmd, sizeof cmd,
+             "'%s' render '%s' -o '%s/l0' --fps 10 --time 0:0.2 --size 320x180 --quiet --resume "
+             "2>&1 | grep -q 'options.lod_px 0.5 (was 0.0)'",
+             exe, csv, dir);
+    RR_CHECK(system(cmd) == 0);
     /* meshes: missing file, unreadable file */
     snprintf(args, sizeof args, "'%s' -o '%s/c' --body-mesh '%s/nope.gltf'", csv, dir, dir);
     RR_CHECK(run(args) == 2);

@@ -87,6 +87,10 @@ typedef struct rr_replay_opts {
                                      * the main camera, rr_replay_inset_camera_for) */
     int msaa;                       /* 0, 2 or 4 samples (4) */
     int shadows;                    /* sun shadow map (1) */
+    double lod_px;                  /* level of detail: each draw of a mesh takes the coarsest
+                                     * level within lod_px pixels of the full mesh
+                                     * (rr_render_opts.lod_px, default RR_RENDER_LOD_PX = 0.5);
+                                     * 0: the meshes as loaded */
     int backend;                    /* GL context: rr_render_backend (RR_BACKEND_OSMESA) */
     int hud;                        /* the HUD overlay, where rr_hud is built (1) */
     int independent_scales;         /* grid: 1 = each tile scales its own chart and gauge (0:

@@ -42,6 +42,7 @@ static void usage(FILE *f) {
                "  --camera C          chase (default), side, top, trackside, orbit\n"
                "  --msaa 0|2|4        multisampling (default 4)\n"
                "  --no-shadows        no sun shadow map\n"
+               "  --lod PX            level of detail (default 0.5 px; 0: every triangle)\n"
                "  --backend B         GL context: osmesa (default) or egl\n"
                "  --no-hud            tiles without the HUD overlay\n"
                "  --video FILE        also encode FILE (.mp4, .webm, .gif) with ffmpeg\n"
@@ -100,6 +101,10 @@ int rr_cli_grid_option(const char *cmd, int argc, char **argv, int *i, rr_replay
             return rr_cli_bad_value(cmd, o, v, "0, 2 or 4");
     } else if (!strcmp(o, "--no-shadows")) {
         ro->shadows = 0;
+    } else if (!strcmp(o, "--lod")) {
+        NEED();
+        if (rr_parse_double(v, 0.0, 100.0, &ro->lod_px) != RR_OK)
+            return rr_cli_bad_value(cmd, o, v, "pixels 0..100 (0: the meshes as loaded)");
     } else if (!strcmp(o, "--backend")) {
         NEED();
         rr_render_backend b;

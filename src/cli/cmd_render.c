@@ -55,6 +55,9 @@ static void usage_options(FILE *f) {
             "  --png-level N       zlib level 0..9 (default 1, unfiltered: fast, larger files)\n"
             "  --msaa 0|2|4        multisampling (default 4)\n"
             "  --no-shadows        no sun shadow map\n"
+            "  --lod PX            level of detail: each mesh drawn at its coarsest level\n"
+            "                      within PX pixels of the full mesh (default 0.5; 0: every\n"
+            "                      triangle as loaded)\n"
             "  --angles deg|rad    HUD and key-frame angle units (default: the scene's\n"
             "                      render.angles, as recorded in the trajectory)\n"
             "  --backend B         GL context: osmesa (default) or egl (a GPU's EGL device\n"
@@ -244,6 +247,10 @@ static int parse_args(int argc, char **argv, int is_run, render_args *a) {
             if (rr_parse_int(v, 0, 4, &ro->msaa) != RR_OK || ro->msaa == 1 || ro->msaa == 3)
                 return rr_cli_bad_value(NULL, o, v, "0, 2 or 4");
             a->given |= RR_REPLAY_GIVEN_MSAA;
+        } else if (!strcmp(o, "--lod")) {
+            NEED_VALUE();
+            if (rr_parse_double(v, 0.0, 100.0, &ro->lod_px) != RR_OK)
+                return rr_cli_bad_value(NULL, o, v, "pixels 0..100 (0: the meshes as loaded)");
         } else if (!strcmp(o, "--angles")) {
             NEED_VALUE();
             if (!strcmp(v, "deg"))

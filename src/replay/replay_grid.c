@@ -181,6 +181,7 @@ int rr_replay_grid(const char *const *run_paths, const char *const *labels_in, i
         ro.msaa = o->msaa;
         ro.backend = (rr_render_backend)o->backend;
         ro.shadows = o->shadows;
+        ro.lod_px = o->lod_px;
         ro.camera = o->camera;
         ro.inset = 0;
         ro.draw_path = 0;
@@ -281,6 +282,7 @@ int rr_replay_grid(const char *const *run_paths, const char *const *labels_in, i
         root, "scales", json_object_new_string(o->independent_scales ? "independent" : "shared"));
     json_object_object_add(root, "msaa", json_object_new_int(o->msaa));
     json_object_object_add(root, "shadows", json_object_new_boolean(o->shadows));
+    json_object_object_add(root, "lod_px", json_object_new_double(o->lod_px));
     json_object_object_add(root, "hud", json_object_new_boolean(o->hud));
     json_object_object_add(root, "camera", json_object_new_string(rr_camera_name(o->camera)));
     snprintf(res->json_path, sizeof res->json_path, "%.1080s/grid.json", outdir);

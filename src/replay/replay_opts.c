@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "rollreplay/rr_render.h"
 #include "rollreplay/rr_replay.h"
 #include "rollreplay/rr_scene.h"
 
@@ -17,6 +18,7 @@ void rr_replay_opts_default(rr_replay_opts *o) {
     o->inset_camera = RR_REPLAY_INSET_AUTO;
     o->msaa = 4;
     o->shadows = 1;
+    o->lod_px = RR_RENDER_LOD_PX;
     o->hud = 1;
     o->angles = -1;
     o->png = 1;

@@ -94,6 +94,7 @@ int rr_replay_painter_create(rr_replay_painter **out, const rr_replay_opts *o, c
     ro.msaa = o->msaa;
     ro.backend = (rr_render_backend)o->backend;
     ro.shadows = o->shadows;
+    ro.lod_px = o->lod_px;
     ro.camera = o->camera;
     ro.inset = o->inset;
     ro.inset_camera = rr_replay_inset_camera(o);

@@ -176,6 +176,7 @@ static json_object *manifest(const manifest_in *m) {
                                                       : "none"));
     json_object_object_add(op, "msaa", json_object_new_int(info->samples));
     json_object_object_add(op, "shadows", json_object_new_boolean(o->shadows));
+    json_object_object_add(op, "lod_px", json_object_new_double(info->lod_px));
     json_object_object_add(op, "png_level", json_object_new_int(o->png_level));
     json_object_object_add(op, "hud", json_object_new_boolean(m->hud));
     json_object_object_add(op, "body_mesh", json_object_new_string(info->body_mesh));
