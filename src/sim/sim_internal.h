@@ -209,9 +209,12 @@ static inline void rr_link_couple(const rr_model *m, const rr_model_cache *c, do
  * and 3-DOF). A chord step from the start with a stale Jacobian (the slopes of the run's last
  * chain-rule evaluation, a plain evaluation at x0, the bound widened by each wheel's slope error K
  * |Fz - Fz~| + K_alpha |alpha - alpha~| + K_gamma |gamma - gamma~| times |dz|, mixed derivatives
- * measured per run: 30 and 3.4 /rad) was tried (issue 16, branch wip/sim5-chord): the RK4 stages
- * at a new time move alpha by ~3e-4 rad and miss by ~1e-5 N (frozen), so only the other half of
- * the solves passed, saving ~30 ns per step against ~55 ns of bookkeeping and scan: no gain.
+ * measured per run: 30 and 3.4 /rad) was tried (issue 16, branch wip/sim5-chord). With this
+ * start the RK4 stages at a new time (alpha moves ~3e-4 rad, the start misses by ~1e-5 N frozen)
+ * refuse it, so half the solves used it; with a quartic start over four steps 92 % (frozen) and
+ * 94 % (3-DOF) did. Neither was faster (bench_sim 5 - V pairs: frozen 1400 -> 1438 ns/step,
+ * 3-DOF 1202 -> 1246): leaving out dFy/dFz saves 20-30 ns per tyre call in isolation, but in the
+ * run that saving did not show and the chord bookkeeping and its scan cost as much or more.
  * Before: one evaluation with dFy/dFz and 1.03 without per solve, the second to check the residual.
  * The four fixed-point iterations used before the Newton solve were not converged: their
  * contraction factor |dG/dS dS/dx| reaches 0.2-0.6 at large load transfer, and at the 4th iteration
