@@ -1453,8 +1453,17 @@ static void draw_frame(rr_renderer *r, const rr_frame *f, const frame_views *fv,
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     punch_holes(holes, nholes, clip, clip);
     /* a rectangle inside the inset is all inset */
-    if (!(clip && fv->inset && rect_inside(clip, fv->iborder)))
+    if (!(clip && fv->inset && rect_inside(clip, fv->iborder))) {
+        /* the inset is cleared and drawn over the main view: depth 0 there first, so that
+         * early depth tests drop the main view's fragments under it (the same bytes, about a
+         * tenth of the frame's road not shaded) */
+        if (fv->inset) {
+            int ih[1][4];
+            memcpy(ih[0], fv->iborder, sizeof ih[0]);
+            punch_holes(ih, 1, clip, clip);
+        }
         draw_view(r, f, &fv->cam, (double)w / (double)h, fv->adj, frame, clip, vmain, VIEW_MAIN);
+    }
     if (fv->inset) {
         int c[4], ib[4];
         memcpy(c, fv->iborder, sizeof c);
