@@ -1,6 +1,7 @@
 # The documentation's pictures and examples (label docs).
-# test_readme_images: docs/img/ is what tools/readme-images.sh makes with the current code,
-# within the golden frames' gate (tests/docs/test_readme_images.sh).
+# test_readme_images: the README's pictures in docs/img/ are what tools/readme-images.sh makes
+# with the current code, within the golden frames' gate (tests/docs/test_readme_images.sh); the
+# lod_crop_*.png there are a record of one change (docs/rendering.md), not made again.
 if(TARGET rollreplay AND TARGET rr_render AND TARGET rr_plot)
   add_test(NAME test_readme_images
            COMMAND bash ${RR_SOURCE_DIR}/tests/docs/test_readme_images.sh
