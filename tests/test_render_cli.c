@@ -44,6 +44,22 @@ static char *slurp(const char *p, long *n) {
     return b;
 }
 
+/* frames 0..n-1 of DIR/a/frames and DIR/b/frames (a, b: run directories in dir) are the same bytes */
+static int same_frames(const char *a, const char *b, int n) {
+    int same = 1;
+    for (int j = 0; j < n; j++) {
+        char pa[1300], pb[1300];
+        snprintf(pa, sizeof pa, "%s/%s/frames/frame_%06d.png", dir, a, j);
+        snprintf(pb, sizeof pb, "%s/%s/frames/frame_%06d.png", dir, b, j);
+        long na = 0, nb = 0;
+        char *ba = slurp(pa, &na), *bb = slurp(pb, &nb);
+        same = same && ba && bb && na == nb && memcmp(ba, bb, (size_t)na) == 0;
+        free(ba);
+        free(bb);
+    }
+    return same;
+}
+
 int main(int argc, char **argv) {
     if (argc < 2) {
         fprintf(stderr, "usage: test_render_cli ROLLREPLAY\n");
@@ -91,16 +107,7 @@ int main(int argc, char **argv) {
     /* same inputs, second directory: same bytes */
     snprintf(args, sizeof args, "'%s' -o '%s/b' --fps 10 --time 0:0.2", csv, dir);
     RR_CHECK(run(args) == 0);
-    for (int j = 0; j < 3; j++) {
-        char pa[1300], pb[1300];
-        snprintf(pa, sizeof pa, "%s/a/frames/frame_%06d.png", dir, j);
-        snprintf(pb, sizeof pb, "%s/b/frames/frame_%06d.png", dir, j);
-        long na = 0, nb = 0;
-        char *ba = slurp(pa, &na), *bb = slurp(pb, &nb);
-        RR_CHECK(ba && bb && na == nb && memcmp(ba, bb, (size_t)na) == 0);
-        free(ba);
-        free(bb);
-    }
+    RR_CHECK(same_frames("a", "b", 3));
     /* --force with fewer frames: overwritten, and the stale ones removed */
     snprintf(args, sizeof args, "'%s' -o '%s/a' --fps 5 --time 0:0.2 --force", csv, dir);
     RR_CHECK(run(args) == 0);
@@ -121,16 +128,7 @@ int main(int argc, char **argv) {
     free(js);
     snprintf(args, sizeof args, "'%s' -o '%s/l1' --fps 10 --time 0:0.2 --lod 0", csv, dir);
     RR_CHECK(run(args) == 0);
-    for (int j = 0; j < 3; j++) {
-        char pa[1300], pb[1300];
-        snprintf(pa, sizeof pa, "%s/l0/frames/frame_%06d.png", dir, j);
-        snprintf(pb, sizeof pb, "%s/l1/frames/frame_%06d.png", dir, j);
-        long na = 0, nb = 0;
-        char *ba = slurp(pa, &na), *bb = slurp(pb, &nb);
-        RR_CHECK(ba && bb && na == nb && memcmp(ba, bb, (size_t)na) == 0);
-        free(ba);
-        free(bb);
-    }
+    RR_CHECK(same_frames("l0", "l1", 3));
     snprintf(args, sizeof args, "'%s' -o '%s/l2' --lod -1", csv, dir);
     RR_CHECK(run(args) == 2);
     snprintf(args, sizeof args, "'%s' -o '%s/l2' --lod 0.5px", csv, dir);
