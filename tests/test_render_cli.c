@@ -44,7 +44,7 @@ static char *slurp(const char *p, long *n) {
     return b;
 }
 
-/* frames 0..n-1 of DIR/a/frames and DIR/b/frames (a, b: run directories in dir) are the same bytes */
+/* frames 0..n-1 of the runs a and b (directories in dir) are the same bytes */
 static int same_frames(const char *a, const char *b, int n) {
     int same = 1;
     for (int j = 0; j < n; j++) {
