@@ -130,25 +130,36 @@ static int open_nowait(const char *path) {
     return fd;
 }
 
-FILE *rr_fopen_regular(const char *path, int *status, rr_diag *d) {
+/* path opened for reading (a FIFO never blocks) and checked to be a regular file: its
+ * descriptor and its stat, or -1 with d filled and *status the error (RR_ENOTFOUND, RR_EIO) */
+static int open_regular(const char *path, struct stat *sb, int *status, rr_diag *d) {
     int fd = open_nowait(path);
     if (fd < 0) {
         int e = errno;
         rr_diag_set(d, path, 0, NULL, NULL, NULL, "cannot open: %s", strerror(e));
-        if (status)
-            *status = e == ENOENT || e == ENOTDIR ? RR_ENOTFOUND : RR_EIO;
-        return NULL;
+        *status = e == ENOENT || e == ENOTDIR ? RR_ENOTFOUND : RR_EIO;
+        return -1;
     }
-    struct stat sb;
-    int fs = fstat(fd, &sb);
-    if (fs != 0 || !S_ISREG(sb.st_mode)) {
+    int fs = fstat(fd, sb);
+    if (fs != 0 || !S_ISREG(sb->st_mode)) {
         if (fs != 0)
             rr_diag_set(d, path, 0, NULL, NULL, NULL, "cannot open: %s", strerror(errno));
         else
-            rr_diag_set(d, path, 0, NULL, "a regular file", file_kind(sb.st_mode), NULL);
+            rr_diag_set(d, path, 0, NULL, "a regular file", file_kind(sb->st_mode), NULL);
         close(fd);
+        *status = RR_EIO;
+        return -1;
+    }
+    return fd;
+}
+
+FILE *rr_fopen_regular(const char *path, int *status, rr_diag *d) {
+    struct stat sb;
+    int st = RR_EIO;
+    int fd = open_regular(path, &sb, &st, d);
+    if (fd < 0) {
         if (status)
-            *status = RR_EIO;
+            *status = st;
         return NULL;
     }
     FILE *f = fdopen(fd, "rb");
@@ -165,22 +176,11 @@ int rr_text_load(const char *path, size_t max_bytes, char **out, size_t *len, rr
     *out = NULL;
     if (len)
         *len = 0;
-    int fd = open_nowait(path);
-    if (fd < 0) {
-        int e = errno;
-        rr_diag_set(d, path, 0, NULL, NULL, NULL, "cannot open: %s", strerror(e));
-        return e == ENOENT ? RR_ENOTFOUND : RR_EIO;
-    }
     struct stat sb;
-    int fs = fstat(fd, &sb);
-    if (fs != 0 || !S_ISREG(sb.st_mode)) {
-        if (fs != 0)
-            rr_diag_set(d, path, 0, NULL, NULL, NULL, "cannot open: %s", strerror(errno));
-        else
-            rr_diag_set(d, path, 0, NULL, "a regular file", file_kind(sb.st_mode), NULL);
-        close(fd);
-        return RR_EIO;
-    }
+    int st = RR_EIO;
+    int fd = open_regular(path, &sb, &st, d);
+    if (fd < 0)
+        return st;
     if ((unsigned long long)sb.st_size > max_bytes) {
         char found[64];
         snprintf(found, sizeof found, "%lld bytes", (long long)sb.st_size);
@@ -230,7 +230,7 @@ int rr_text_load(const char *path, size_t max_bytes, char **out, size_t *len, rr
     }
     close(fd);
     buf[n] = '\0';
-    int st = rr_text_check(path, buf, n, d);
+    st = rr_text_check(path, buf, n, d);
     if (st != RR_OK) {
         free(buf);
         return st;
