@@ -9,6 +9,7 @@
 #include <meshoptimizer.h>
 
 #include "render_lod.h"
+#include "render_mesh.h"
 
 /* levels stop growing coarser at this relative error (of the mesh's extent: 5 % of a 4.4 m body
  * is 22 cm, more than a pixel of any view in which the body is still drawn) or this size */
@@ -436,15 +437,8 @@ static int welded_corners(const welded *w, const float *vert, size_t stride, uns
     for (size_t t = 0; t + 2 < got; t += 3) {
         const float *q[3] = {w->pts + 3 * (size_t)dst[t], w->pts + 3 * (size_t)dst[t + 1],
                              w->pts + 3 * (size_t)dst[t + 2]};
-        double u[3], v[3], fn[3], l;
-        for (int a = 0; a < 3; a++) {
-            u[a] = (double)q[1][a] - q[0][a];
-            v[a] = (double)q[2][a] - q[0][a];
-        }
-        fn[0] = u[1] * v[2] - u[2] * v[1];
-        fn[1] = u[2] * v[0] - u[0] * v[2];
-        fn[2] = u[0] * v[1] - u[1] * v[0];
-        l = sqrt(fn[0] * fn[0] + fn[1] * fn[1] + fn[2] * fn[2]);
+        double fn[3];
+        const double l = render_face_normal(q[0], q[1], q[2], fn);
         for (int a = 0; a < 3; a++)
             fn[a] = l > 0.0 ? fn[a] / l : 0.0;
         for (int c = 0; c < 3; c++) {

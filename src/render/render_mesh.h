@@ -31,5 +31,8 @@ int render_mesh_import_here(const char *path, const char *what, mesh_raw *raw, r
 int render_mesh_import(const char *path, const char *what, const rr_mesh_opts *mo, mesh_raw *raw,
                        rr_diag *d);
 void render_mesh_raw_free(mesh_raw *raw);
+/* The normal of the triangle a, b, c (positions, 3 floats each), not normalised: (b - a) x
+ * (c - a) in double. Returns its length (0 for a degenerate triangle). */
+double render_face_normal(const float *a, const float *b, const float *c, double n[3]);
 
 #endif

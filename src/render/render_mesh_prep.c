@@ -244,6 +244,18 @@ static void guess_wheel_axes(const mesh_raw *raw, int code[3], char *why, size_t
     snprintf(why, n, "guessed: the axle along the shortest extent");
 }
 
+double render_face_normal(const float *a, const float *b, const float *c, double n[3]) {
+    double u[3], w[3];
+    for (int i = 0; i < 3; i++) {
+        u[i] = (double)b[i] - a[i];
+        w[i] = (double)c[i] - a[i];
+    }
+    n[0] = u[1] * w[2] - u[2] * w[1];
+    n[1] = u[2] * w[0] - u[0] * w[2];
+    n[2] = u[0] * w[1] - u[1] * w[0];
+    return sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+}
+
 /* ---------------------------------------------------------------- simplification */
 /* welds equal vertices, then collapses edges (meshoptimizer's quadric simplifier, silhouettes
  * and attribute seams kept) until at most budget triangles remain, relaxing the error bound as
@@ -335,15 +347,8 @@ static int flat_normals(mesh_raw *raw, int *made) {
             continue;
         const float *a = vert + (size_t)tri[0] * 9, *b = vert + (size_t)tri[1] * 9,
                     *c = vert + (size_t)tri[2] * 9;
-        double u[3], w[3], nn[3];
-        for (int i = 0; i < 3; i++) {
-            u[i] = (double)b[i] - a[i];
-            w[i] = (double)c[i] - a[i];
-        }
-        nn[0] = u[1] * w[2] - u[2] * w[1];
-        nn[1] = u[2] * w[0] - u[0] * w[2];
-        nn[2] = u[0] * w[1] - u[1] * w[0];
-        double len = sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+        double nn[3];
+        double len = render_face_normal(a, b, c, nn);
         for (int cn = 0; cn < 3; cn++) {
             float *o = vert + (size_t)k * 9;
             memmove(o, vert + (size_t)tri[cn] * 9, 9 * sizeof(float));
