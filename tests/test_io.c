@@ -175,6 +175,47 @@ static void test_png_round_trip(void) {
     rr_image_free(&img);
 }
 
+/* level 1 (io_png_rle.c): pixels read back by libpng as written, RGB and RGBA, on noise (every
+ * literal), flat areas (runs up to 258 bytes and across rows), gradients, one pixel, one column,
+ * rows longer than a Huffman block and images of many blocks; the same bytes twice */
+static void test_png_level1(void) {
+    static const int size[][2] = {{1, 1}, {1, 300}, {300, 1}, {300, 200}, {12000, 3}, {64, 64}};
+    for (int k = 0; k < (int)(sizeof size / sizeof size[0]); k++) {
+        for (int content = 0; content < 4; content++) {
+            rr_image img, back;
+            rr_diag d;
+            RR_CHECK(rr_image_init(&img, size[k][0], size[k][1]) == RR_OK);
+            fill_random(&img, 11u + (uint32_t)k);
+            for (int y = 0; y < img.h && content > 0; y++)
+                for (int x = 0; x < 4 * img.w; x++) {
+                    uint8_t *v = img.rgba + (size_t)y * (size_t)img.stride + (size_t)x;
+                    if (content == 1)
+                        *v = 200; /* flat */
+                    else if (content == 2)
+                        *v = (uint8_t)(x / 4 + 3 * y); /* gradient */
+                    else if ((x / 4 + y) % 97 > 7)
+                        *v = (uint8_t)(x % 4 * 60); /* flat with noisy stripes */
+                }
+            for (int alpha = 0; alpha < 2; alpha++) {
+                const char *p = tmp_path("l1rt.png");
+                size_t n1 = 0, n2 = 0;
+                RR_CHECK(rr_png_write_atomic(p, &img, 1, !alpha, &d) == RR_OK);
+                char *b1 = rr_test_slurp(p, &n1);
+                RR_CHECK(rr_png_read(p, &back, &d) == RR_OK);
+                RR_CHECK_MSG(same_pixels(&img, &back, !alpha), "%dx%d content %d alpha %d", img.w,
+                             img.h, content, alpha);
+                rr_image_free(&back);
+                RR_CHECK(rr_png_write_atomic(p, &img, 1, !alpha, &d) == RR_OK);
+                char *b2 = rr_test_slurp(p, &n2);
+                RR_CHECK(b1 && b2 && n1 == n2 && !memcmp(b1, b2, n1));
+                free(b1);
+                free(b2);
+            }
+            rr_image_free(&img);
+        }
+    }
+}
+
 /* writes a PNG of any colour type with libpng directly */
 static void raw_png(const char *path, int w, int h, int color, int depth, const uint8_t *data,
                     const png_color *pal, int npal, const uint8_t *trns, int ntrns) {
@@ -508,6 +549,7 @@ int main(void) {
     RR_RUN(test_lock);
     RR_RUN(test_sha256);
     RR_RUN(test_png_round_trip);
+    RR_RUN(test_png_level1);
     RR_RUN(test_png_read_formats);
     RR_RUN(test_png_failed_write);
     RR_RUN(test_traj_round_trip);

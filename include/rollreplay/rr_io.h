@@ -268,8 +268,9 @@ const char *rr_table_text(const rr_table *t, int r, int c);
 double rr_table_num(const rr_table *t, int r, int c);
 
 /* ---------------------------------------------------------------- PNG */
-/* Writes RGBA (or RGB when drop_alpha) with the given zlib level (0-9) and no filtering when
- * level <= 1, atomically. */
+/* Writes RGBA (or RGB when drop_alpha) atomically. Level 1, the fastest: the Sub filter and
+ * run-length deflate (io_png_rle.c); 0 and 2-9: libpng with that zlib level (0 unfiltered). The
+ * file is a function of the pixels and the level. */
 int rr_png_write_atomic(const char *path, const rr_image *img, int level, int drop_alpha,
                         rr_diag *d);
 /* Reads any PNG into RGBA8. */

@@ -50,7 +50,7 @@ static void usage(FILE *f) {
                "  --crf N             video quality (default 20; lower is better)\n"
                "  --codec NAME        ffmpeg encoder (default libx264 / libvpx-vp9 / gif)\n"
                "  --preset NAME       x264 preset (default veryfast)\n"
-               "  --png-level N       zlib level 0..9 (default 1)\n"
+               "  --png-level N       PNG level 0..9 (default 1: fastest)\n"
                "  --force             overwrite existing frames\n"
                "  --resume            finish an interrupted grid: keep the frames whose size and\n"
                "                      SHA-256 match the journal, draw the rest (same grid only)\n"

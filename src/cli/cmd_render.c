@@ -52,7 +52,7 @@ static void usage_options(FILE *f) {
             "  --camera C          main view: chase (default), side, top, trackside, orbit\n"
             "  --inset C|none      inset view (default auto: chase under --camera side, else\n"
             "                      side; none below 800 px wide)\n"
-            "  --png-level N       zlib level 0..9 (default 1, unfiltered: fast, larger files)\n"
+            "  --png-level N       PNG level 0..9 (default 1: fastest; 2..9 zlib's, smaller)\n"
             "  --msaa 0|2|4        multisampling (default 4)\n"
             "  --no-shadows        no sun shadow map\n"
             "  --lod PX            level of detail: each mesh drawn at its coarsest level\n"

@@ -1,12 +1,13 @@
 # src/io: file formats at the edges, as two targets (targets.cmake says which file is whose).
 # rr_io: safe writes, locks, trajectory CSV via libcsv, import maps and the libfyaml set-up, PNG
-# via libpng, SHA-256 via nettle; on rr_common only, so compare, plot and video do not pull the
-# simulator in. rr_scene: scenes and sweep files (libfyaml), .tir files, run summaries (json-c);
-# on rr_io and rr_sim.
+# via libpng (level 1 by io_png_rle.c, zlib's CRC), SHA-256 via nettle; on rr_common only, so
+# compare, plot and video do not pull the simulator in. rr_scene: scenes and sweep files
+# (libfyaml), .tir files, run summaries (json-c); on rr_io and rr_sim.
 pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
 pkg_check_modules(JSONC REQUIRED IMPORTED_TARGET json-c)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
+pkg_check_modules(ZLIB REQUIRED IMPORTED_TARGET zlib)
 # libcsv (Debian libcsv-dev) ships no pkg-config file
 find_path(RR_CSV_INCLUDE_DIR csv.h REQUIRED)
 find_library(RR_CSV_LIBRARY csv REQUIRED)
@@ -25,7 +26,7 @@ add_library(rr_io STATIC ${RR_IO_SOURCES})
 target_include_directories(rr_io PUBLIC ${RR_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${RR_CSV_INCLUDE_DIR})
 target_link_libraries(rr_io PUBLIC rr_common PkgConfig::FYAML PkgConfig::PNG PkgConfig::NETTLE
-  ${RR_CSV_LIBRARY} rr_sanitize PRIVATE rr_warnings)
+  PkgConfig::ZLIB ${RR_CSV_LIBRARY} rr_sanitize PRIVATE rr_warnings)
 
 add_library(rr_scene STATIC ${RR_SCENE_SOURCES})
 target_include_directories(rr_scene PUBLIC ${RR_SOURCE_DIR}/include

@@ -1,5 +1,6 @@
-/* io_png.c - PNG write (RGBA or RGB, chosen zlib level, no filtering at level <= 1 for speed)
- * through rr_write_atomic, and PNG read of any colour type / bit depth into RGBA8 (libpng).
+/* io_png.c - PNG write (RGBA or RGB) through rr_write_atomic: level 1 by run-length deflate
+ * (io_png_rle.c, the frames' default), the other levels by libpng with that zlib level (0:
+ * unfiltered); and PNG read of any colour type / bit depth into RGBA8 (libpng).
  * libpng reports errors by longjmp; each setjmp frame keeps its locals volatile or allocated
  * before the jump point. */
 #include <errno.h>
@@ -10,6 +11,7 @@
 
 #include <png.h>
 
+#include "io_png_rle.h"
 #include "rollreplay/rr_io.h"
 #include "rollreplay/rr_parse.h"
 
@@ -54,6 +56,8 @@ static void flush_data(png_structp png) { (void)png; }
 static int write_png(FILE *f, void *user) {
     png_job *job = user;
     const rr_image *img = job->img;
+    if (job->level == 1)
+        return rr_png_rle_write(f, img, job->drop_alpha, &job->err.errnum);
     png_structp png =
         png_create_write_struct(PNG_LIBPNG_VER_STRING, &job->err, on_error, on_warning);
     if (!png)
@@ -69,7 +73,7 @@ static int write_png(FILE *f, void *user) {
     }
     png_set_write_fn(png, f, write_data, flush_data);
     png_set_compression_level(png, job->level);
-    if (job->level <= 1)
+    if (job->level == 0)
         png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
     png_set_IHDR(png, info, (png_uint_32)img->w, (png_uint_32)img->h, 8,
                  job->drop_alpha ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
@@ -111,7 +115,7 @@ int rr_png_write_atomic(const char *path, const rr_image *img, int level, int dr
     job.img = img;
     job.level = level;
     job.drop_alpha = drop_alpha != 0;
-    if (job.drop_alpha) {
+    if (job.drop_alpha && level != 1) {
         job.row = malloc((size_t)img->w * 3);
         if (!job.row)
             return RR_ENOMEM;

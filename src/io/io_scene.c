@@ -230,7 +230,7 @@ static const rr_scene_key keys[] = {
     {"render.shadows", RR_KT_BOOL, OFF(render.shadows), 0, 0, ANY, NULL, "", "true",
      "Draw shadows."},
     {"render.png_level", RR_KT_INT, OFF(render.png_level), 0, 0, RR_KR_GE | RR_KR_LE, 0, 9, NULL,
-     "", "1", "zlib level of the frame PNGs (<= 1: no filtering, fastest)."},
+     "", "1", "PNG level of the frames, 0..9 (1: run-length deflate, fastest; 2..9 zlib's)."},
     {"render.angles", RR_KT_ENUM, OFF(render.angles_deg), 0, 0, ANY, e_angles, "", "deg",
      "Angle units in the HUD, key frames and figures; recorded in the trajectory (`angles`)."},
 };
