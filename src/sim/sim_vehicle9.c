@@ -54,6 +54,7 @@
 
 #include "rollreplay/rr_sim.h"
 #include "sim_internal.h"
+#include "sim_tyre_v4.h"
 
 /* The 5x5 SPD solve of the 9-DOF model as an LDL^T factorisation written out: no square roots
  * and five divisions (the reciprocals of the pivots) instead of Cholesky's five roots and twenty
@@ -245,7 +246,8 @@ static RR_ALWAYS_INLINE_ int derivs9_body(const rr_model *m, rr_model_cache *c,
     /* steering, camber, slip */
     double alpha[4], gam[4];
     gam[0] = gam[1] = gam[2] = gam[3] = veh->c_gamma * phi;
-    if (m->opts.slip == RR_SLIP_PAPER && xi[0] == xi[1] && xi[2] == xi[3]) {
+    const int paired = m->opts.slip == RR_SLIP_PAPER && xi[0] == xi[1] && xi[2] == xi[3];
+    if (paired) {
         /* eqs. 26-27 do not depend on y_i: one slip angle per axle */
         alpha[0] = alpha[1] = rr_slip_angle(m, v, r, xi[0], yi[0], delta[0]);
         alpha[2] = alpha[3] = rr_slip_angle(m, v, r, xi[2], yi[2], delta[2]);
@@ -262,7 +264,18 @@ static RR_ALWAYS_INLINE_ int derivs9_body(const rr_model *m, rr_model_cache *c,
             defl[i] = c->fz0_kt[i] - zu_[i]; /* fz0 / kt - zu */
             fz[i] = defl[i] > 0 ? veh->kt * defl[i] : 0.0;
         }
+#if defined(__GNUC__)
+        /* both axles paired and lean: rr_tyre_eval_axles_fy_mz's four-lane kernel, taken into
+         * this body (sim_tyre_v4.h) */
+        const double al[2] = {alpha[0], alpha[2]}, ga[2] = {gam[0], gam[2]};
+        if (!__builtin_expect(paired & c->axles.lean, 1) ||
+            !axles_lean_body(&c->axles, al, ga, fz, m->u0, NULL, 0, NULL, NULL, fy, mz))
+            rr_tyre_forces4(m, c, alpha, gam, fz, fy, mz);
+        else if (!m->opts.aligning_moment)
+            mz[0] = mz[1] = mz[2] = mz[3] = 0.0;
+#else
         rr_tyre_forces4(m, c, alpha, gam, fz, fy, mz);
+#endif
         for (int i = 0; i < 4; i++) {
             fy_sv[i] = fy[i] * cd[i >> 1];
             fx_sv[i] = -fy[i] * sd[i >> 1];
