@@ -30,6 +30,11 @@ int rr_cycles_init(rr_cycle_acc *a, rr_cycle_stats *c, int n, double t_start, do
     return n;
 }
 
+/* fmin and fmax of a running extreme (never NaN) and a value that is not NaN, inline (libm's are
+ * calls, five at every step of a run): x wins a tie, as glibc's fmin and fmax on x86-64 do */
+static inline double run_min(double acc, double x) { return acc < x ? acc : x; }
+static inline double run_max(double acc, double x) { return acc > x ? acc : x; }
+
 /* the cycle holding time t (boundaries to the earlier cycle), -1 if none */
 static int cycle_of(const rr_cycle_acc *a, const rr_cycle_stats *c, double t) {
     if (!(t > a->t_start))
@@ -50,15 +55,15 @@ void rr_cycles_feed(rr_cycle_acc *a, rr_cycle_stats *c, double t, double rcf, do
     if (k >= 0) {
         rr_cycle_stats *s = &c[k];
         if (!isnan(rcf))
-            s->min_rcf = fmin(s->min_rcf, rcf);
+            s->min_rcf = run_min(s->min_rcf, rcf);
         if (!isnan(ay))
-            s->max_abs_ay = fmax(s->max_abs_ay, fabs(ay));
+            s->max_abs_ay = run_max(s->max_abs_ay, fabs(ay));
         if (!isnan(cg_rise))
-            s->max_cg_rise = fmax(s->max_cg_rise, cg_rise);
+            s->max_cg_rise = run_max(s->max_cg_rise, cg_rise);
         if (!isnan(phi))
-            s->max_abs_phi = fmax(s->max_abs_phi, fabs(phi));
+            s->max_abs_phi = run_max(s->max_abs_phi, fabs(phi));
         if (!isnan(phidd))
-            s->max_abs_phidd = fmax(s->max_abs_phidd, fabs(phidd));
+            s->max_abs_phidd = run_max(s->max_abs_phidd, fabs(phidd));
     }
     /* lag: ay's first return through zero (against the steer's first direction) at or after
      * each cycle's mid-point, where the steer itself returns through zero */
