@@ -245,57 +245,68 @@ static uint32_t adler32_of(uint32_t a, const uint8_t *p, size_t n) {
     return (s2 << 16) | s1;
 }
 
-/* the zlib stream of img's filtered scanlines into e->b (room counted by the caller) */
-static void compress_rows(rle_enc *e, const rr_image *img, int bpp, uint8_t *row, uint8_t *out,
-                          uint8_t **end) {
-    const size_t n = (size_t)img->w * (size_t)bpp + 1;
+/* first index from i on whose byte in flags (0 or 1, zero from its end on for 8 bytes) is
+ * `want` (the end's index if none), eight at a time */
+static size_t next_flag(const uint8_t *flags, size_t i, int want) {
+    const uint64_t other = want ? 0 : 0x0101010101010101ull;
+    for (;; i += 8) {
+        uint64_t v;
+        memcpy(&v, flags + i, 8);
+        v ^= other;
+        if (v)
+            return i + ((size_t)__builtin_ctzll(v) >> 3);
+    }
+}
+
+/* the zlib stream of img's filtered scanlines into e->b (room counted by the caller); row, dif,
+ * same, start: scratch of n + 16, 4 w + 16, n + 16 and n + 16 bytes */
+static void compress_rows(rle_enc *e, const rr_image *img, int bpp, uint8_t *row, uint8_t *dif,
+                          uint8_t *same, uint8_t *start, uint8_t *out, uint8_t **end) {
+    const size_t n = (size_t)img->w * (size_t)bpp + 1, n4 = 4 * (size_t)img->w;
     out[0] = 0x78; /* deflate, 32 KiB window; FLEVEL 0 (fastest), FCHECK */
     out[1] = 0x01;
     e->b.p = out + 2;
     uint32_t adler = 1;
     int last = -1; /* the stream's byte before (none yet) */
+    memset(same + n, 0, 16);
+    memset(start + n, 0, 16);
     for (int y = 0; y < img->h; y++) {
         const uint8_t *s = img->rgba + (size_t)y * (size_t)img->stride;
-        uint8_t *d = row + 1;
-        row[0] = 1; /* Sub */
-        /* four bytes at a time: bytewise differences, no borrow between bytes; with bpp 3 the
-         * fourth is overwritten by the next pixel's (and the last one lands in the slack) */
-        uint32_t prev = 0;
-        for (int x = 0; x < img->w; x++) {
-            uint32_t p, dif;
-            memcpy(&p, s + 4 * (size_t)x, 4);
-            dif = ((p | 0x80808080u) - (prev & 0x7f7f7f7fu)) ^ ((p ^ ~prev) & 0x80808080u);
-            memcpy(d + (size_t)bpp * (size_t)x, &dif, 4);
-            prev = p;
-        }
+        /* Sub on the RGBA bytes (vectorised), then its RGB bytes packed four at a time (the
+         * fourth overwritten by the next pixel's, the last one landing in the slack) */
+        memcpy(dif, s, 4);
+        for (size_t k = 4; k < n4; k++)
+            dif[k] = (uint8_t)(s[k] - s[k - 4]);
+        row[0] = 1;
+        if (bpp == 4)
+            memcpy(row + 1, dif, n4);
+        else
+            for (int x = 0; x < img->w; x++)
+                memcpy(row + 1 + 3 * (size_t)x, dif + 4 * (size_t)x, 4);
         adler = adler32_of(adler, row, n);
+        /* a run starts where three bytes repeat the byte before: found by flags, not by a
+         * branch on every byte */
+        same[0] = (int)row[0] == last;
+        for (size_t k = 1; k < n; k++)
+            same[k] = row[k] == row[k - 1];
+        for (size_t k = 0; k < n; k++)
+            start[k] = same[k] & same[k + 1] & same[k + 2];
         uint16_t *tk = e->tok + e->nt;
         for (size_t i = 0; i < n;) {
-            unsigned c = row[i];
-            if ((int)c == last && i + RUN_MIN <= n && row[i + 1] == c && row[i + 2] == c) {
-                /* the run's end, eight bytes at a time (reads stay within the slack) */
-                size_t r = RUN_MIN, lim = n - i < RUN_MAX ? n - i : RUN_MAX;
-                const uint64_t all_c = 0x0101010101010101ull * c;
-                while (r < lim) {
-                    uint64_t v;
-                    memcpy(&v, row + i + r, 8);
-                    v ^= all_c;
-                    if (v) {
-                        r += (size_t)__builtin_ctzll(v) >> 3;
-                        break;
-                    }
-                    r += 8;
-                }
-                if (r > lim)
-                    r = lim;
-                *tk++ = (uint16_t)(256 + r);
-                i += r;
-            } else {
-                *tk++ = (uint16_t)c;
-                last = (int)c;
-                i++;
-            }
+            size_t j = next_flag(start, i, 1);
+            if (j > n)
+                j = n;
+            for (; i < j; i++)
+                *tk++ = row[i];
+            if (i == n)
+                break;
+            size_t r = next_flag(same, i, 0) - i;
+            if (r > RUN_MAX)
+                r = RUN_MAX;
+            *tk++ = (uint16_t)(256 + r);
+            i += r;
         }
+        last = row[n - 1];
         e->nt = (size_t)(tk - e->tok);
         if (e->nt >= BLOCK_TOKENS && y + 1 < img->h)
             write_block(e, 0);
@@ -345,7 +356,7 @@ int rr_png_rle_write(FILE *f, const rr_image *img, int drop_alpha, int *errnum) 
     rle_enc e;
     memset(&e, 0, sizeof e);
     e.tok = malloc((BLOCK_TOKENS + n) * sizeof e.tok[0]);
-    uint8_t *row = calloc(n + 16, 1), *buf = malloc(cap);
+    uint8_t *row = calloc(4 * n + 4 * (size_t)img->w + 64, 1), *buf = malloc(cap);
     int st = RR_ENOMEM;
     if (e.tok && row && buf) {
         for (int t = 0; t < 256 + RUN_MAX + 1; t++) {
@@ -355,7 +366,8 @@ int rr_png_rle_write(FILE *f, const rr_image *img, int drop_alpha, int *errnum) 
             e.sym[t] = (uint16_t)(t < 256 ? t : 257 + x);
         }
         uint8_t *end;
-        compress_rows(&e, img, bpp, row, buf + 4, &end);
+        uint8_t *dif = row + n + 16, *same = dif + 4 * (size_t)img->w + 16, *start = same + n + 16;
+        compress_rows(&e, img, bpp, row, dif, same, start, buf + 4, &end);
         static const uint8_t sig[8] = {137, 80, 78, 71, 13, 10, 26, 10};
         uint8_t ihdr[4 + 13] = {'I', 'H', 'D', 'R'}, iend[4] = {'I', 'E', 'N', 'D'};
         be32(ihdr + 4, (uint32_t)img->w);
