@@ -245,8 +245,8 @@ static uint32_t adler32_of(uint32_t a, const uint8_t *p, size_t n) {
     return (s2 << 16) | s1;
 }
 
-/* first index from i on whose byte in flags (0 or 1, zero from its end on for 8 bytes) is
- * `want` (the end's index if none), eight at a time */
+/* first index from i on whose byte in flags (each 0 or 1) is `want`, eight at a time: flags
+ * has such a byte at its end (a sentinel) and 8 readable bytes past it */
 static size_t next_flag(const uint8_t *flags, size_t i, int want) {
     const uint64_t other = want ? 0 : 0x0101010101010101ull;
     for (;; i += 8) {
@@ -267,9 +267,10 @@ static void compress_rows(rle_enc *e, const rr_image *img, int bpp, uint8_t *row
     out[1] = 0x01;
     e->b.p = out + 2;
     uint32_t adler = 1;
-    int last = -1; /* the stream's byte before (none yet) */
-    memset(same + n, 0, 16);
+    int last = -1;           /* the stream's byte before (none yet) */
+    memset(same + n, 0, 16); /* no repeat past the row: ends a run, and start's flags */
     memset(start + n, 0, 16);
+    start[n] = 1; /* the sentinel: literals end at the row's end */
     for (int y = 0; y < img->h; y++) {
         const uint8_t *s = img->rgba + (size_t)y * (size_t)img->stride;
         /* Sub on the RGBA bytes (vectorised), then its RGB bytes packed four at a time (the
@@ -294,8 +295,6 @@ static void compress_rows(rle_enc *e, const rr_image *img, int bpp, uint8_t *row
         uint16_t *tk = e->tok + e->nt;
         for (size_t i = 0; i < n;) {
             size_t j = next_flag(start, i, 1);
-            if (j > n)
-                j = n;
             for (; i < j; i++)
                 *tk++ = row[i];
             if (i == n)
