@@ -257,9 +257,24 @@ static RR_V4_INLINE int axles_lean_body(const rr_tyre_axles_prep *ap, const doub
     const int lf = fz[0] > 0.0 || fz[1] > 0.0, lr = fz[2] > 0.0 || fz[3] > 0.0;
     const v4l axle_loaded = {lf ? -1 : 0, lf ? -1 : 0, lr ? -1 : 0, lr ? -1 : 0};
     v4l bad = {0, 0, 0, 0}; /* lanes outside the fast ranges: the scalar path (return 0) */
+    /* The order follows the dependency chains (the processor's window holds only part of the
+     * kernel, and the compiler keeps this order): first the load's terms, whose chain of
+     * divisions (dfz, Kya's shape, By) needs Fz only and runs beside tan(alpha)'s polynomials;
+     * then Fy's atan and sine, on the derivative's longest chain, then Fy0's, and the trail's
+     * atan and cosine (Mz only) last. */
+    const v4d fz0p = K_(FZ0P);
+    const v4d dfz = (fzk - fz0p) / fz0p;
+    const v4d x = fzk / K_(KDEN0);
+    bad |= ~((v4abs(x) < v4splat(1e150)) | ~loaded);
+    const v4d shape = v4splat(2.0) * x / (v4splat(1.0) + x * x);
+    const v4d kya = K_(KYA_C) * shape;
+    const v4d kyg0 = fzk * (K_(PKY6) + K_(PKY7) * dfz) * K_(KYG0_C);
+    const v4d dy = (K_(PDY1) + K_(PDY2) * dfz) * K_(MU_P) * K_(LMUY) * fzk;
+    const v4d cy = K_(CY);
+    const v4d by = kya / v4guard(cy * dy);
     const v4d tan_a = v4tan(v4pair(alpha[0], alpha[1]), &bad);
     const v4d sin_g = v4sin(v4pair(gamma[0], gamma[1]), &bad);
-    if (v4any(bad)) /* a slip beyond 135 deg (a spun-out vehicle): scalar, before any work */
+    if (v4any(bad)) /* a slip beyond 135 deg (a spun-out vehicle): scalar, before the atans */
         return 0;
     const v4d ta = v4sel(axle_loaded, tan_a, v4splat(0.0));
     const v4d gs = v4sel(axle_loaded, sin_g, v4splat(0.0));
@@ -268,27 +283,17 @@ static RR_V4_INLINE int axles_lean_body(const rr_tyre_axles_prep *ap, const doub
     const v4d vc2 = v4splat(vx * vx) + vsy * vsy;
     const v4d cosp = v4splat(vx) / ((v4d){sqrt(vc2[0]), sqrt(vc2[1]), sqrt(vc2[2]), sqrt(vc2[3])} +
                                     v4splat(MF_EPS)); /* 4.E6, 4.E6a */
-    const v4d at_t = v4atan_k(K_(BT_C) * (ta * svv), &bad);
-    const v4d ctr = v4cos(K_(QCZ1) * at_t, &bad);
-    /* axle_lean_v's wheel loop */
+    /* axle_lean_v's wheel loop (its load terms above) */
     const v4d m = K_(M);
     const v4d astar = (m * ta) * svv, gsk = m * gs;
-    const v4d fz0p = K_(FZ0P);
-    const v4d dfz = (fzk - fz0p) / fz0p;
-    const v4d x = fzk / K_(KDEN0);
-    bad |= ~((v4abs(x) < v4splat(1e150)) | ~loaded);
-    const v4d shape = v4splat(2.0) * x / (v4splat(1.0) + x * x);
-    const v4d kya = K_(KYA_C) * shape;
-    const v4d kyg0 = fzk * (K_(PKY6) + K_(PKY7) * dfz) * K_(KYG0_C);
     const v4d shy = kyg0 * gsk / v4guard(kya);
     const v4d ay = astar + shy;
-    const v4d dy = (K_(PDY1) + K_(PDY2) * dfz) * K_(MU_P) * K_(LMUY) * fzk;
-    const v4d cy = K_(CY);
-    const v4d by = kya / v4guard(cy * dy);
     const v4d at1 = v4atan_k(by * ay, &bad);
     const v4d s1 = v4sin(cy * at1, &bad);
     const v4d at0 = v4atan_k(by * astar, &bad);
     const v4d s0 = v4sin(cy * at0, &bad);
+    const v4d at_t = v4atan_k(K_(BT_C) * (ta * svv), &bad);
+    const v4d ctr = v4cos(K_(QCZ1) * at_t, &bad);
     const v4d fy = dy * s1 + v4splat(0.0);
     const v4d fy0 = v4sel(gsk != v4splat(0.0), dy * s0 + v4splat(0.0), fy);
     const v4d t0 = K_(QDZ1) * fzk * K_(DT_C) * svv * ctr * cosp;
