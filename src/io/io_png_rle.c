@@ -205,23 +205,23 @@ static void write_block(rle_enc *e, int final) {
         put_bits(b, cl[order[s]], 3);
     for (int s = 0; s < nc; s++)
         put_bits(b, cc[cs[s]] | ((uint64_t)ce[s] << cl[cs[s]]), cl[cs[s]] + cextra[cs[s]]);
-    /* a run as one field: its length symbol, the extra bits, distance code 0 (one 0 bit) */
-    uint64_t run_bits[RUN_MAX + 1] = {0};
-    uint8_t run_n[RUN_MAX + 1] = {0};
+    /* every token as one field, from one table (no branch between literals and runs): a
+     * literal's code, or a run's length symbol, its extra bits and distance code 0 (a 0 bit) */
+    uint32_t tok_bits[256 + RUN_MAX + 1] = {0};
+    uint8_t tok_n[256 + RUN_MAX + 1] = {0};
+    for (int v = 0; v < 256; v++) {
+        tok_bits[v] = code[v];
+        tok_n[v] = len[v];
+    }
     for (int l = RUN_MIN; l <= RUN_MAX; l++) {
         int s = e->sym[256 + l], x = s - 257;
         if (!len[s])
             continue;
-        run_bits[l] = code[s] | ((uint64_t)(l - len_base[x]) << len[s]);
-        run_n[l] = (uint8_t)(len[s] + len_extra[x] + 1);
+        tok_bits[256 + l] = code[s] | ((uint32_t)(l - len_base[x]) << len[s]);
+        tok_n[256 + l] = (uint8_t)(len[s] + len_extra[x] + 1);
     }
-    for (size_t t = 0; t < e->nt; t++) {
-        unsigned v = e->tok[t];
-        if (v < 256)
-            put_bits(b, code[v], len[v]);
-        else
-            put_bits(b, run_bits[v - 256], run_n[v - 256]);
-    }
+    for (size_t t = 0; t < e->nt; t++)
+        put_bits(b, tok_bits[e->tok[t]], tok_n[e->tok[t]]);
     put_bits(b, code[256], len[256]);
     e->nt = 0;
 }
