@@ -215,28 +215,26 @@ _Static_assert(AK_COUNT <= RR_TYRE_AXLES_NK, "rr_tyre_axles_prep.k is too small"
 static const double (*const atan_flat)[2] = &atan_t[0][0];
 
 /* atan_i in four lanes for |x| < 2^60 (a NaN or larger lane is set in *bad, and its table index
- * held at 0). k = (int)(8 t + 0.5) is taken in the vector: y rounded to an integer r by adding
- * and subtracting 2^52 (exact for 0 <= y < 2^52), minus 1 where that rounded up, is y
- * truncated. */
+ * held at 0). k = (int)(8 t + 0.5) as atan_i takes it, by the vector's conversion to int (which
+ * truncates, as the cast does; 8 t + 0.5 lies in [0.5, 8.5], and a lane out of range converts 0
+ * instead), and the table's index 2 k + inv from it in integers. */
 static RR_V4_INLINE v4d v4atan_k(v4d x, v4l *bad) {
     v4d a = v4abs(x);
     const v4l ok = a < v4splat(0x1p60);
     *bad |= ~ok;
     v4l inv = a > v4splat(1.0);
     v4d t = v4sel(inv, v4splat(1.0) / a, a);
-    v4d y = v4splat(8.0) * t + v4splat(0.5);
-    v4d rn = (y + v4splat(0x1p52)) - v4splat(0x1p52);
-    v4d kd = v4sel(ok, rn - v4sel(rn > y, v4splat(1.0), v4splat(0.0)), v4splat(0.0));
-    v4d c = v4splat(0.125) * kd;
+    typedef int v4i __attribute__((vector_size(16)));
+    const v4i k =
+        __builtin_convertvector(v4sel(ok, v4splat(8.0) * t + v4splat(0.5), v4splat(0.0)), v4i);
+    v4d c = v4splat(0.125) * __builtin_convertvector(k, v4d);
     v4d u = v4sel(inv, c - t, t - c) / (v4splat(1.0) + t * c);
     v4d s = u * u;
     v4d tail =
         u + u * s *
                 (v4splat(AT0) +
                  s * (v4splat(AT1) + s * (v4splat(AT2) + s * (v4splat(AT3) + s * v4splat(AT4)))));
-    typedef int v4i __attribute__((vector_size(16)));
-    v4i j =
-        __builtin_convertvector(v4splat(2.0) * kd + v4sel(inv, v4splat(1.0), v4splat(0.0)), v4i);
+    const v4i j = (k + k) - __builtin_convertvector(inv, v4i);
     v4d hi = {atan_flat[j[0]][0], atan_flat[j[1]][0], atan_flat[j[2]][0], atan_flat[j[3]][0]};
     v4d lo = {atan_flat[j[0]][1], atan_flat[j[1]][1], atan_flat[j[2]][1], atan_flat[j[3]][1]};
     return v4copysign(hi + (lo + tail), x);
