@@ -217,6 +217,42 @@ static void test_png_level1(void) {
 }
 
 /* writes a PNG of any colour type with libpng directly */
+/* level 1 on many seeded random images: widths 1-700 (every eleventh up to 3000), 1-12 rows,
+ * strides padded by 0-8 bytes, made of runs of random length 1-300 (across the encoder's bounds
+ * of 3 and 258 bytes and the row ends) of a random or the previous value, RGB and RGBA; pixels
+ * read back by libpng as written (under ASan also: no read or write outside the buffers) */
+static void test_png_level1_random(void) {
+    uint32_t seed = 2026;
+    int bad = 0;
+    for (int k = 0; k < 300 && !bad; k++) {
+        const int w = 1 + (int)(lcg(&seed) % (k % 11 == 0 ? 3000u : 700u));
+        const int h = 1 + (int)(lcg(&seed) % 12u);
+        rr_image img = {w, h, 4 * w + 4 * (int)(lcg(&seed) % 3u), NULL}, back;
+        rr_diag d;
+        img.rgba = malloc((size_t)img.stride * (size_t)h);
+        RR_CHECK(img.rgba != NULL);
+        if (!img.rgba)
+            return;
+        size_t i = 0, n = (size_t)img.stride * (size_t)h;
+        uint8_t v = 0;
+        while (i < n) {
+            size_t run = 1 + lcg(&seed) % 300u;
+            if (lcg(&seed) % 4u)
+                v = (uint8_t)lcg(&seed);
+            for (; run > 0 && i < n; run--)
+                img.rgba[i++] = v;
+        }
+        const int alpha = (int)(lcg(&seed) & 1u);
+        const char *p = tmp_path("l1rand.png");
+        RR_CHECK(rr_png_write_atomic(p, &img, 1, !alpha, &d) == RR_OK);
+        RR_CHECK(rr_png_read(p, &back, &d) == RR_OK);
+        bad = !same_pixels(&img, &back, !alpha);
+        RR_CHECK_MSG(!bad, "image %d: %dx%d stride %d alpha %d", k, w, h, img.stride, alpha);
+        rr_image_free(&back);
+        free(img.rgba);
+    }
+}
+
 static void raw_png(const char *path, int w, int h, int color, int depth, const uint8_t *data,
                     const png_color *pal, int npal, const uint8_t *trns, int ntrns) {
     FILE *f = fopen(path, "wb");
@@ -550,6 +586,7 @@ int main(void) {
     RR_RUN(test_sha256);
     RR_RUN(test_png_round_trip);
     RR_RUN(test_png_level1);
+    RR_RUN(test_png_level1_random);
     RR_RUN(test_png_read_formats);
     RR_RUN(test_png_failed_write);
     RR_RUN(test_traj_round_trip);
