@@ -13,6 +13,7 @@
 #ifndef RR_COMMON_H
 #define RR_COMMON_H
 
+#include <math.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -107,6 +108,13 @@ const char *rr_version(void);
  * Never used for bad input. */
 void rr_assert_fail(const char *expr, const char *file, int line);
 #define RR_ASSERT(e) ((e) ? (void)0 : rr_assert_fail(#e, __FILE__, __LINE__))
+
+/* The running extremes of a run's statistics (sim_metrics.c, cycles.c): fmax and fmin of a running
+ * value acc (never NaN) and x, inline (libm's are calls, ten of them at every step). A NaN x
+ * leaves acc, and x wins a tie, as glibc's fmax and fmin on x86-64 do, so the results are theirs.
+ */
+static inline double rr_run_max(double acc, double x) { return acc > x || isnan(x) ? acc : x; }
+static inline double rr_run_min(double acc, double x) { return acc < x || isnan(x) ? acc : x; }
 
 #define RR_PI 3.14159265358979323846
 #define RR_G 9.81 /* gravity, m/s^2 (the paper's value) */

@@ -30,11 +30,6 @@ int rr_cycles_init(rr_cycle_acc *a, rr_cycle_stats *c, int n, double t_start, do
     return n;
 }
 
-/* fmin and fmax of a running extreme (never NaN) and a value that is not NaN, inline (libm's are
- * calls, five at every step of a run): x wins a tie, as glibc's fmin and fmax on x86-64 do */
-static inline double run_min(double acc, double x) { return acc < x ? acc : x; }
-static inline double run_max(double acc, double x) { return acc > x ? acc : x; }
-
 /* the cycle holding time t (boundaries to the earlier cycle), -1 if none */
 static int cycle_of(const rr_cycle_acc *a, const rr_cycle_stats *c, double t) {
     if (!(t > a->t_start))
@@ -54,16 +49,11 @@ void rr_cycles_feed(rr_cycle_acc *a, rr_cycle_stats *c, double t, double rcf, do
     int k = cycle_of(a, c, t);
     if (k >= 0) {
         rr_cycle_stats *s = &c[k];
-        if (!isnan(rcf))
-            s->min_rcf = run_min(s->min_rcf, rcf);
-        if (!isnan(ay))
-            s->max_abs_ay = run_max(s->max_abs_ay, fabs(ay));
-        if (!isnan(cg_rise))
-            s->max_cg_rise = run_max(s->max_cg_rise, cg_rise);
-        if (!isnan(phi))
-            s->max_abs_phi = run_max(s->max_abs_phi, fabs(phi));
-        if (!isnan(phidd))
-            s->max_abs_phidd = run_max(s->max_abs_phidd, fabs(phidd));
+        s->min_rcf = rr_run_min(s->min_rcf, rcf); /* (a NaN value leaves each as it was) */
+        s->max_abs_ay = rr_run_max(s->max_abs_ay, fabs(ay));
+        s->max_cg_rise = rr_run_max(s->max_cg_rise, cg_rise);
+        s->max_abs_phi = rr_run_max(s->max_abs_phi, fabs(phi));
+        s->max_abs_phidd = rr_run_max(s->max_abs_phidd, fabs(phidd));
     }
     /* lag: ay's first return through zero (against the steer's first direction) at or after
      * each cycle's mid-point, where the steer itself returns through zero */

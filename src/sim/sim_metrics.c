@@ -21,10 +21,6 @@
 
 static int is_sine(const rr_maneuver *man) { return man->kind == RR_MAN_SINE; }
 
-/* fmax(acc, x) for a running maximum that is never NaN, inline (libm's is a call, five of them at
- * every step): a NaN x leaves acc, and x wins a tie, as glibc's fmax on x86-64 does */
-static inline double run_max(double acc, double x) { return acc > x || isnan(x) ? acc : x; }
-
 void rr_metrics_init(rr_metrics *mt, const rr_model *m, const rr_maneuver *man) {
     memset(mt, 0, sizeof *mt);
     mt->ssf = rr_ssf(&m->veh);
@@ -100,11 +96,11 @@ void rr_metrics_update(rr_metrics *mt, const rr_model *m, const rr_maneuver *man
         mt->max_abs_phi = fabs(phi);
         mt->t_max_abs_phi = t;
     }
-    mt->max_abs_ay = run_max(mt->max_abs_ay, fabs(out->ay));
-    mt->max_abs_r = run_max(mt->max_abs_r, fabs(s[RR_S_R]));
-    mt->max_abs_beta = run_max(mt->max_abs_beta, fabs(out->beta));
-    mt->max_abs_ltr = run_max(mt->max_abs_ltr, fabs(out->ltr));
-    mt->max_cg_rise = run_max(mt->max_cg_rise, out->cg_rise);
+    mt->max_abs_ay = rr_run_max(mt->max_abs_ay, fabs(out->ay));
+    mt->max_abs_r = rr_run_max(mt->max_abs_r, fabs(s[RR_S_R]));
+    mt->max_abs_beta = rr_run_max(mt->max_abs_beta, fabs(out->beta));
+    mt->max_abs_ltr = rr_run_max(mt->max_abs_ltr, fabs(out->ltr));
+    mt->max_cg_rise = rr_run_max(mt->max_cg_rise, out->cg_rise);
 
     /* rollover and spin-out */
     if (out->rcf < 0.0) {
@@ -133,8 +129,8 @@ void rr_metrics_update(rr_metrics *mt, const rr_model *m, const rr_maneuver *man
                 mt->lift_open[i] = open_event(mt, RR_EV_WHEEL_LIFT, i, t);
             if (mt->lift_open[i] >= 0)
                 mt->events[mt->lift_open[i]].max_gap =
-                    run_max(mt->events[mt->lift_open[i]].max_gap, out->gap[i]);
-            mt->max_gap[i] = run_max(mt->max_gap[i], out->gap[i]);
+                    rr_run_max(mt->events[mt->lift_open[i]].max_gap, out->gap[i]);
+            mt->max_gap[i] = rr_run_max(mt->max_gap[i], out->gap[i]);
         } else {
             close_event(mt, &mt->lift_open[i], t);
         }
