@@ -1,8 +1,8 @@
 # src/io: file formats at the edges, as two targets (targets.cmake says which file is whose).
 # rr_io: safe writes, locks, trajectory CSV via libcsv, import maps and the libfyaml set-up, PNG
-# via libpng (level 1 by io_png_rle.c, zlib's CRC), SHA-256 via nettle; on rr_common only, so
-# compare, plot and video do not pull the simulator in. rr_scene: scenes and sweep files
-# (libfyaml), .tir files, run summaries (json-c); on rr_io and rr_sim.
+# via libpng (level 1 by io_png_rle.c, with zlib's CRC and Adler-32), SHA-256 via nettle; on
+# rr_common only, so compare, plot and video do not pull the simulator in. rr_scene: scenes and
+# sweep files (libfyaml), .tir files, run summaries (json-c); on rr_io and rr_sim.
 pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
 pkg_check_modules(JSONC REQUIRED IMPORTED_TARGET json-c)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)

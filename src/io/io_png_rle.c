@@ -226,25 +226,6 @@ static void write_block(rle_enc *e, int final) {
     e->nt = 0;
 }
 
-/* Adler-32 (RFC 1950) of n bytes continued from a, in chunks of at most 5552 bytes (zlib's
- * NMAX: the weighted sum stays within 32 bits), written so that the compiler vectorises it */
-static uint32_t adler32_of(uint32_t a, const uint8_t *p, size_t n) {
-    uint32_t s1 = a & 0xffff, s2 = a >> 16;
-    while (n) {
-        size_t k = n < 5552 ? n : 5552;
-        uint32_t t1 = 0, t2 = 0;
-        for (size_t i = 0; i < k; i++) {
-            t1 += p[i];
-            t2 += (uint32_t)(k - i) * p[i];
-        }
-        s2 = (uint32_t)((s2 + (uint64_t)s1 * k + t2) % 65521u);
-        s1 = (s1 + t1) % 65521u;
-        p += k;
-        n -= k;
-    }
-    return (s2 << 16) | s1;
-}
-
 /* first index from i on whose byte in flags (each 0 or 1) is `want`, eight at a time: flags
  * has such a byte at its end (a sentinel) and 8 readable bytes past it */
 static size_t next_flag(const uint8_t *flags, size_t i, int want) {
@@ -266,8 +247,8 @@ static void compress_rows(rle_enc *e, const rr_image *img, int bpp, uint8_t *row
     out[0] = 0x78; /* deflate, 32 KiB window; FLEVEL 0 (fastest), FCHECK */
     out[1] = 0x01;
     e->b.p = out + 2;
-    uint32_t adler = 1;
-    int last = -1;           /* the stream's byte before (none yet) */
+    uLong adler = adler32(0L, Z_NULL, 0); /* the zlib stream's Adler-32 (RFC 1950), zlib's */
+    int last = -1;                        /* the stream's byte before (none yet) */
     memset(same + n, 0, 16); /* no repeat past the row: ends a run, and start's flags */
     memset(start + n, 0, 16);
     start[n] = 1; /* the sentinel: literals end at the row's end */
@@ -284,7 +265,7 @@ static void compress_rows(rle_enc *e, const rr_image *img, int bpp, uint8_t *row
         else
             for (int x = 0; x < img->w; x++)
                 memcpy(row + 1 + 3 * (size_t)x, dif + 4 * (size_t)x, 4);
-        adler = adler32_of(adler, row, n);
+        adler = adler32(adler, row, (uInt)n);
         /* a run starts where three bytes repeat the byte before: found by flags, not by a
          * branch on every byte */
         same[0] = (int)row[0] == last;
