@@ -687,7 +687,7 @@ static void test_load_solve_residual(void) {
                     {x[0], x[1]},
                     {x[0] + side * 0.5, x[1] - side * 0.5}};
                 for (int j = side < 0 ? 0 : 2; j >= 0; j--) /* the newest, or the extrapolation */
-                    rr_loads_push(&wm, start[j]);
+                    rr_loads_push(&wm, start[j], NULL);
                 rr_wheel_loads ww;
                 RR_CHECK(rr_solve_loads(&m, &c, h, f0, al, ga, cd, sd, &wm, &ww) == 1);
                 RR_CHECK(wm.n == (side < 0 ? 2 : 4));
@@ -702,7 +702,7 @@ static void test_load_solve_residual(void) {
                 rr_loads_warm wm;
                 memset(&wm, 0, sizeof wm);
                 const double near[2] = {x[0] + side * 1e-3, x[1] - side * 0.7e-3};
-                rr_loads_push(&wm, near);
+                rr_loads_push(&wm, near, NULL);
                 wm.solves = 8; /* a run's: the one-step acceptance applies */
                 rr_wheel_loads ww;
                 RR_CHECK(rr_solve_loads(&m, &c, h, f0, al, ga, cd, sd, &wm, &ww) == 1);

@@ -14,9 +14,11 @@
  * breaks (split steps, a countersteer's extra derivative) it is still a start near the root. */
 #define RR_LOADS_HIST 16 /* a power of two */
 typedef struct rr_loads_warm {
-    double x[RR_LOADS_HIST][2]; /* the last converged couples (J_1, J_3), a ring: rr_loads_hist */
-    int head;                   /* where the newest is */
-    int n;                      /* how many are set: 0 a cold start (x = 0) */
+    /* the last converged solves, a ring (rr_loads_hist): the couples (J_1, J_3) in [0..1] and
+     * the four wheel loads in [2..5] (the start of rr_solve_loads_fast's linearisation) */
+    double x[RR_LOADS_HIST][6];
+    int head; /* where the newest is */
+    int n;    /* how many are set: 0 a cold start (x = 0) */
     /* The integrator's solves per step, at most (RR_LOADS_HIST - 1) / 3; 0: unknown. With
      * 3 period + 1 solves the start is the newest plus the change from the solve before,
      * extrapolated quadratically over the last three steps. rr_simulate sets 4 for RK4 and 0
@@ -34,12 +36,31 @@ typedef struct rr_loads_warm {
 static inline const double *rr_loads_hist(const rr_loads_warm *w, int i) {
     return w->x[(w->head - i) & (RR_LOADS_HIST - 1)];
 }
-/* Pushes converged couples in front (no copying of the older ones). */
-static inline void rr_loads_push(rr_loads_warm *w, const double x[2]) {
+/* Pushes converged couples x and their wheel loads fz in front (no copying of the older ones).
+ * Nullable: fz (zero loads: only a worse start for rr_solve_loads_fast, which then falls back). */
+static inline void rr_loads_push(rr_loads_warm *w, const double x[2], const double fz[4]) {
     w->head = (w->head + 1) & (RR_LOADS_HIST - 1);
-    w->x[w->head][0] = x[0];
-    w->x[w->head][1] = x[1];
+    double *e = w->x[w->head];
+    e[0] = x[0];
+    e[1] = x[1];
+    for (int i = 0; i < 4; i++)
+        e[2 + i] = fz ? fz[i] : 0.0;
     w->n += w->n < RR_LOADS_HIST;
+}
+/* The start over the last three steps at the same stage (rr_solve_loads' derivation below) of
+ * the ring's lanes [lo, hi): x[0] + 3 (x[p-1] - x[p]) - 3 (x[2p-1] - x[2p]) + (x[3p-1] - x[3p]),
+ * 1; or 0 with nothing written while the period is unknown or fewer than 3 p + 1 are in. */
+static inline int rr_loads_extrap(const rr_loads_warm *w, int lo, int hi, double *out) {
+    const int p = w->period;
+    if (!(p > 0 && 3 * p < RR_LOADS_HIST && w->n > 3 * p))
+        return 0;
+    const double *h0 = rr_loads_hist(w, 0);
+    const double *h1 = rr_loads_hist(w, p - 1), *h2 = rr_loads_hist(w, p);
+    const double *h3 = rr_loads_hist(w, 2 * p - 1), *h4 = rr_loads_hist(w, 2 * p);
+    const double *h5 = rr_loads_hist(w, 3 * p - 1), *h6 = rr_loads_hist(w, 3 * p);
+    for (int k = lo; k < hi; k++)
+        out[k - lo] = h0[k] + (3.0 * (h1[k] - h2[k]) - 3.0 * (h3[k] - h4[k]) + (h5[k] - h6[k]));
+    return 1;
 }
 
 /* Model constants the derivative needs at every call, computed once per run by
@@ -231,6 +252,21 @@ typedef struct rr_wheel_loads {
     int iters;                  /* tyre evaluations used */
     int converged;              /* 1 if the residuals met the tolerance */
 } rr_wheel_loads;
+/* The solve's tolerances (RR_LOADS_RTOL of each axle's load) and the couple's coefficients
+ * g[a][b] = dG_a/dS_b = ([a = b] h - (h - R0) mu_a / mtot) / (2 t_a) at the roll centre height h.
+ */
+typedef struct rr_loads_coef {
+    double tol[2], g[2][2];
+} rr_loads_coef;
+static inline rr_loads_coef rr_loads_coeffs(const rr_model *m, const rr_model_cache *c, double h_rc,
+                                            const double f0[4]) {
+    const double hm = h_rc - m->veh.tyre_radius, k0 = hm * c->lc_mum[0], k1 = hm * c->lc_mum[1];
+    const rr_loads_coef k = {
+        {RR_LOADS_RTOL * (fabs(f0[0]) + fabs(f0[1])), RR_LOADS_RTOL * (fabs(f0[2]) + fabs(f0[3]))},
+        {{(h_rc - k0) * c->lc_it2[0], -k0 * c->lc_it2[0]},
+         {-k1 * c->lc_it2[1], (h_rc - k1) * c->lc_it2[1]}}};
+    return k;
+}
 /* warm: the start (rr_loads_warm; NULL or n = 0: cold), the converged couples pushed in front
  * (left as they came if the solve did not converge to finite values). */
 int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, const double f0[4],
@@ -257,6 +293,14 @@ static inline int rr_all_finite(const double *x, int n) {
         z0 += x[i] * 0.0;
     return (z0 + z1) + (z2 + z3) == 0.0;
 }
+/* The derivatives (9-DOF, 3-DOF) are each built for AVX2 too where the CPU has it, picked at load
+ * time (IEEE double either way, no fma: the same bits); the four-lane tyre kernel inlined into
+ * them (sim_tyre_v4.h) then runs in 256-bit vectors. */
+#if defined(__GNUC__) && defined(__x86_64__)
+#define RR_SIM_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define RR_SIM_CLONES
+#endif
 /* The 3-DOF Segel model's derivative (sim_segel3.c). */
 int rr_segel_derivs(const rr_model *m, rr_model_cache *c, const double s[RR_NSTATE], double swa,
                     double ds[RR_NSTATE], rr_outputs *out);

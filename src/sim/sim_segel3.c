@@ -21,11 +21,12 @@
 
 #include "rollreplay/rr_sim.h"
 #include "sim_internal.h"
+#include "sim_loads_v4.h"
 
 /* State use: v is the lateral velocity of the ground point below the whole-vehicle CG, x, y the
  * path of that point; outputs report v at the sprung CG's ground point (v + c r), like 9-DOF. */
-int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const double s[RR_NSTATE], double swa,
-                    double ds[RR_NSTATE], rr_outputs *out) {
+RR_SIM_CLONES int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const double s[RR_NSTATE],
+                                  double swa, double ds[RR_NSTATE], rr_outputs *out) {
     const rr_vehicle *veh = &m->veh;
     const rr_segel_params *sp = &mc->segel;
     const double u0 = m->u0, g = RR_G, hs = sp->hs, ms = sp->ms, c = sp->c;
@@ -74,7 +75,7 @@ int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const double s[RR_NST
             alpha[i] = rr_slip_angle(m, v, r, xi[i], yi[i], delta[i]);
     }
     /* tyre loads: static + elastic roll moment per axle + link couple, which depends on Fy(Fz):
-     * solved by rr_solve_loads (the derivation is in sim_internal.h) */
+     * solved by rr_loads (sim_loads_v4.h; rr_solve_loads, derivation in sim_internal.h) */
     double f0[4];
     const double mroll = sp->k_roll * phi + sp->c_roll * p;
     double cd[4], sd[4]; /* the steer angles' cosines and sines */
@@ -90,7 +91,7 @@ int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const double s[RR_NST
         }
     }
     rr_wheel_loads wl;
-    rr_solve_loads(m, mc, veh->hra, f0, alpha, gam, cd, sd, &mc->loads, &wl);
+    rr_loads(m, mc, veh->hra, f0, alpha, gam, cd, sd, &wl);
     const double *fz = wl.fz, *fy = wl.fy, *mz = wl.mz, *fy_sv = wl.fy_sv, *fx_sv = wl.fx_sv;
 
     double Q[3] = {0, 0, 0};

@@ -54,6 +54,7 @@
 
 #include "rollreplay/rr_sim.h"
 #include "sim_internal.h"
+#include "sim_loads_v4.h"
 #include "sim_tyre_v4.h"
 
 /* The 5x5 SPD solve of the 9-DOF model as an LDL^T factorisation written out: no square roots
@@ -283,13 +284,13 @@ static RR_ALWAYS_INLINE_ int derivs9_body(const rr_model *m, rr_model_cache *c,
         rr_link_couple(m, c, h_rc, fy_sv, J);
     } else {
         /* reactions of eq. 20 with zu'' = 0 and the link couple, which depends on Fy(Fz): solved
-         * by rr_solve_loads (the derivation is in sim_internal.h) */
+         * by rr_loads (sim_loads_v4.h; rr_solve_loads, derivation in sim_internal.h) */
         double f0[4];
         const double cd4[4] = {cd[0], cd[0], cd[1], cd[1]}, sd4[4] = {sd[0], sd[0], sd[1], sd[1]};
         for (int i = 0; i < 4; i++)
             f0[i] = fs_body[i] + veh->mu[i] * g;
         rr_wheel_loads wl;
-        rr_solve_loads(m, c, h_rc, f0, alpha, gam, cd4, sd4, &c->loads, &wl);
+        rr_loads(m, c, h_rc, f0, alpha, gam, cd4, sd4, &wl);
         for (int i = 0; i < 4; i++) {
             fz[i] = wl.fz[i];
             fy[i] = wl.fy[i];
@@ -372,20 +373,15 @@ static RR_ALWAYS_INLINE_ int derivs9_body(const rr_model *m, rr_model_cache *c,
     return RR_OK;
 }
 
-#if defined(__GNUC__) && defined(__x86_64__)
-#define RR_CLONES_ __attribute__((target_clones("avx2", "default")))
-#else
-#define RR_CLONES_
-#endif
-/* the two instances, each built for AVX2 where the CPU has it (IEEE double either way, no fma:
- * the same bits) */
-RR_CLONES_ static int derivs9_free(const rr_model *m, rr_model_cache *c, const double s[RR_NSTATE],
-                                   double swa, double ds[RR_NSTATE], rr_outputs *out) {
+/* the two instances, each built for AVX2 where the CPU has it (RR_SIM_CLONES) */
+RR_SIM_CLONES static int derivs9_free(const rr_model *m, rr_model_cache *c,
+                                      const double s[RR_NSTATE], double swa, double ds[RR_NSTATE],
+                                      rr_outputs *out) {
     return derivs9_body(m, c, s, swa, ds, out, 0);
 }
-RR_CLONES_ static int derivs9_frozen(const rr_model *m, rr_model_cache *c,
-                                     const double s[RR_NSTATE], double swa, double ds[RR_NSTATE],
-                                     rr_outputs *out) {
+RR_SIM_CLONES static int derivs9_frozen(const rr_model *m, rr_model_cache *c,
+                                        const double s[RR_NSTATE], double swa, double ds[RR_NSTATE],
+                                        rr_outputs *out) {
     return derivs9_body(m, c, s, swa, ds, out, 1);
 }
 

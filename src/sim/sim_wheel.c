@@ -180,9 +180,9 @@ static void loads_curvature(const rr_model *m, const rr_model_cache *c, rr_loads
  * tolerance, a tyre evaluation without dFy/dFz), and refreshed only when a step fails to shrink the
  * residual a hundredfold. */
 /* Pushes the converged couples x in front of the warm start. */
-static void warm_push(rr_loads_warm *warm, const double x[2]) {
+static void warm_push(rr_loads_warm *warm, const double x[2], const double fz[4]) {
     if (warm && isfinite(x[0]) && isfinite(x[1]))
-        rr_loads_push(warm, x);
+        rr_loads_push(warm, x, fz);
 }
 
 /* The couples of the load solve from the vehicle-axes forces: J_l = G_a = sum_b g[a][b] S_b,
@@ -241,7 +241,7 @@ static int one_step(const rr_model *m, const rr_model_cache *c, const double g[2
     w->res[0] = x[0] - w->J[0];
     w->res[1] = x[1] - w->J[2];
     w->converged = 1;
-    warm_push(warm, x);
+    warm_push(warm, x, w->fz);
     warm->linear++;
     return 1;
 }
@@ -255,17 +255,11 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
         const double *x0 = rr_loads_hist(warm, 0);
         x[0] = x0[0];
         x[1] = x0[1];
-        const int p = warm->period;
         double px[2] = {x[0], x[1]};
-        if (p > 0 && 3 * p < RR_LOADS_HIST && warm->n > 3 * p) {
-            /* the newest plus the change from the solve before at the same stage, extrapolated
-             * quadratically over the last three steps (a smooth function of the step) */
-            const double *h1 = rr_loads_hist(warm, p - 1), *h2 = rr_loads_hist(warm, p);
-            const double *h3 = rr_loads_hist(warm, 2 * p - 1), *h4 = rr_loads_hist(warm, 2 * p);
-            const double *h5 = rr_loads_hist(warm, 3 * p - 1), *h6 = rr_loads_hist(warm, 3 * p);
-            for (int a = 0; a < 2; a++)
-                px[a] += 3.0 * (h1[a] - h2[a]) - 3.0 * (h3[a] - h4[a]) + (h5[a] - h6[a]);
-        } else if (warm->n >= 3) { /* the newest plus the change two solves back */
+        /* the newest plus the change from the solve before at the same stage, extrapolated
+         * quadratically over the last three steps (a smooth function of the step) */
+        if (!rr_loads_extrap(warm, 0, 2, px) && warm->n >= 3) {
+            /* else the newest plus the change two solves back */
             const double *h1 = rr_loads_hist(warm, 1), *h2 = rr_loads_hist(warm, 2);
             for (int a = 0; a < 2; a++)
                 px[a] += h1[a] - h2[a];
@@ -275,13 +269,11 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
             x[1] = px[1];
         }
     }
-    /* the iteration stops when both residuals are below RR_LOADS_RTOL of their axle's load */
-    const double tol[2] = {RR_LOADS_RTOL * (fabs(f0[0]) + fabs(f0[1])),
-                           RR_LOADS_RTOL * (fabs(f0[2]) + fabs(f0[3]))};
-    /* G's coefficients g[a][b] = dG_a/dS_b (solve_couple) */
-    const double hm = h_rc - m->veh.tyre_radius, k0 = hm * c->lc_mum[0], k1 = hm * c->lc_mum[1];
-    const double g[2][2] = {{(h_rc - k0) * c->lc_it2[0], -k0 * c->lc_it2[0]},
-                            {-k1 * c->lc_it2[1], (h_rc - k1) * c->lc_it2[1]}};
+    /* the iteration stops when both residuals are below RR_LOADS_RTOL of their axle's load;
+     * G's coefficients g[a][b] = dG_a/dS_b (solve_couple) */
+    const rr_loads_coef kc = rr_loads_coeffs(m, c, h_rc, f0);
+    const double(*g)[2] = kc.g;
+    const double *tol = kc.tol;
     double jac[2][2] = {{1.0, 0.0}, {0.0, 1.0}}, idet = 0.0;
     double last = INFINITY; /* the previous residual, in tolerances */
     int fresh = 1;          /* evaluate dFy/dFz (a Newton step) at this iteration */
@@ -318,7 +310,7 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
         const int linear = chain && warm && warm->solves >= 8;
         if (within && !linear) {
             w->converged = 1;
-            warm_push(warm, x); /* for the next solve's start */
+            warm_push(warm, x, w->fz); /* for the next solve's start */
             break;
         }
         const int newton = fresh;
@@ -363,7 +355,7 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
                 break;    /* the step's linearisation is within the tolerance: no evaluation at x */
             if (within) { /* the start was (w still holds its evaluation) */
                 w->converged = 1;
-                warm_push(warm, xs);
+                warm_push(warm, xs, w->fz);
                 break;
             }
         }
