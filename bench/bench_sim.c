@@ -121,6 +121,9 @@ int main(int argc, char **argv) {
                "after one Newton step without evaluating its end\n",
                res->n_load_solves, res->n_load_evals, res->n_load_evals - res->n_load_solves,
                res->n_load_linear);
+    if (res->n_load_solves > 0)
+        printf("  %ld of the evaluations with dFy/dFz (new slopes), the rest on earlier slopes\n",
+               res->n_load_slopes);
     printf("  trajectory fingerprint %016llx (%d rows)\n",
            (unsigned long long)traj_fingerprint(&tr), tr.nrows);
     free(res);

@@ -671,7 +671,7 @@ static void test_load_solve_residual(void) {
             rr_loads_warm cold;
             memset(&cold, 0, sizeof cold);
             RR_CHECK(rr_solve_loads(&m, &c, h, f0, al, ga, cd, sd, &cold, &w) == 1);
-            const double *x = rr_loads_hist(&cold, 0);
+            const double *x = rr_loads_newest(&cold);
             const double e = loads_residual(&m, &c, h, f0, al, ga, cd, sd, w.fz, w.J);
             worst_new = fmax(worst_new, e);
             /* the converged couples pushed in front */

@@ -382,6 +382,7 @@ typedef struct rr_run_result {
      * 9-DOF): solves, the tyre evaluations they took, and those accepted after one Newton step
      * without evaluating its end (sim_internal.h) */
     long n_load_solves, n_load_evals, n_load_linear;
+    long n_load_slopes; /* of the evaluations, those with dFy/dFz: the rest reuse earlier slopes */
 } rr_run_result;
 
 /* Runs a simulation: inputs, step, metrics, record (sim_run.c). traj must be initialised; it is

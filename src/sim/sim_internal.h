@@ -8,58 +8,81 @@
 
 /* The recent converged solves of rr_solve_loads in a run (frozen 9-DOF, 3-DOF), where the next
  * solve starts (the derivation in the comment of rr_solve_loads below): with the integrator's
- * solves per step p known, x[0] + 3 (x[p-1] - x[p]) - 3 (x[2p-1] - x[2p]) + (x[3p-1] - x[3p]);
- * else x[0] + (x[1] - x[2]) (in RK4's order every other derivative lies half a step later than
- * the one before, and the change two solves back spans the same half step). Where the order
- * breaks (split steps, a countersteer's extra derivative) it is still a start near the root. */
-#define RR_LOADS_HIST 16 /* a power of two */
+ * solves per step p known, the newest plus the increment from the solve before, extrapolated over
+ * the same increment of the last steps at the same stage (rr_loads_extrap); else the newest plus
+ * the increment two solves back (in RK4's order every other derivative lies half a step later
+ * than the one before, and the change two solves back spans the same half step). Where the order
+ * breaks (split steps, a countersteer's extra derivative) it is still a start near the root. Each
+ * solve keeps six lanes: the couples (J_1, J_3) in [0..1], the four wheel loads in [2..5]. */
+#define RR_LOADS_HIST 32 /* a power of two */
 typedef struct rr_loads_warm {
-    /* the last converged solves, a ring (rr_loads_hist): the couples (J_1, J_3) in [0..1] and
-     * the four wheel loads in [2..5] (the start of rr_solve_loads_fast's linearisation) */
-    double x[RR_LOADS_HIST][6];
-    int head; /* where the newest is */
-    int n;    /* how many are set: 0 a cold start (x = 0) */
-    /* The integrator's solves per step, at most (RR_LOADS_HIST - 1) / 3; 0: unknown. With
-     * 3 period + 1 solves the start is the newest plus the change from the solve before,
-     * extrapolated quadratically over the last three steps. rr_simulate sets 4 for RK4 and 0
-     * for DOPRI5, whose adaptive steps (8 ms in the bench sine) change the stage increments too
-     * much: 6 gave 3.9 tyre evaluations per solve there, 0 gives 3.4. */
+    double last[6];             /* the newest solve */
+    double d[RR_LOADS_HIST][6]; /* increments, a ring: rr_loads_diff */
+    int head;                   /* where the newest increment is */
+    int n;                      /* how many solves are in: 0 a cold start (x = 0) */
+    /* The integrator's solves per step, at most (RR_LOADS_HIST - 1) / 5; 0: unknown.
+     * rr_simulate sets 4 for RK4 and 0 for DOPRI5, whose adaptive steps (8 ms in the bench sine)
+     * change the stage increments too much: 6 gave 3.9 tyre evaluations per solve there, 0
+     * gives 3.4. */
     int period;
     /* The curvature bound of each axle's tyre, K_a >= |d2Fy/dFz2| on the load band
      * [kz_lo, kz_hi] (rr_solve_loads: the one-step acceptance), measured at the first solve that
      * can use it (0: not yet; -1: none, the tyre is not on the chain-rule path). */
     double kfy[2], kz_lo[2], kz_hi[2];
+    double kfy4[4], kz_lo4[4], kz_hi4[4]; /* per wheel: kfy / 2, kz_lo, kz_hi of its axle */
+    /* Bounds of the mixed derivatives |d2Fy/dFz dalpha| and |d2Fy/dFz dgamma| of each axle's tyre
+     * on the same band and every slip and camber angle, measured with kfy (-1: none), for
+     * rr_loads_fast's slopes from an earlier linearisation point (sim_loads_v4.h). */
+    double kfa[2], kfg[2];
+    int fast; /* rr_loads_fast applies to this run (set with the bounds) */
+    /* That point: loads, slip and camber angles, and the slopes dFy/dFz, dMz/dFz there (ref_ok 0:
+     * none to reuse). */
+    double ref_z[4], ref_al[2], ref_ga[2], ref_dfy[4], ref_dmz[4];
+    int ref_ok;
     long solves, evals, linear; /* solves, tyre evaluations, solves accepted after one step */
+    long slopes;                /* rr_loads_fast: evaluations with dFy/dFz (new slopes) */
 } rr_loads_warm;
 
-/* The couples i solves back (0: the newest; i < n). */
-static inline const double *rr_loads_hist(const rr_loads_warm *w, int i) {
-    return w->x[(w->head - i) & (RR_LOADS_HIST - 1)];
+/* The newest solve's lanes (n > 0). */
+static inline const double *rr_loads_newest(const rr_loads_warm *w) { return w->last; }
+/* The increment from the solve i + 1 back to the one i back (0: to the newest; i < n - 1). */
+static inline const double *rr_loads_diff(const rr_loads_warm *w, int i) {
+    return w->d[(w->head - i) & (RR_LOADS_HIST - 1)];
 }
 /* Pushes converged couples x and their wheel loads fz in front (no copying of the older ones).
- * Nullable: fz (zero loads: only a worse start for rr_solve_loads_fast, which then falls back). */
+ * Nullable: fz (zero loads: only a worse start for rr_loads_fast, which then falls back). */
 static inline void rr_loads_push(rr_loads_warm *w, const double x[2], const double fz[4]) {
+    const double v[6] = {
+        x[0], x[1], fz ? fz[0] : 0.0, fz ? fz[1] : 0.0, fz ? fz[2] : 0.0, fz ? fz[3] : 0.0};
     w->head = (w->head + 1) & (RR_LOADS_HIST - 1);
-    double *e = w->x[w->head];
-    e[0] = x[0];
-    e[1] = x[1];
-    for (int i = 0; i < 4; i++)
-        e[2 + i] = fz ? fz[i] : 0.0;
+    double *e = w->d[w->head];
+    for (int k = 0; k < 6; k++) {
+        e[k] = w->n > 0 ? v[k] - w->last[k] : 0.0;
+        w->last[k] = v[k];
+    }
     w->n += w->n < RR_LOADS_HIST;
 }
-/* The start over the last three steps at the same stage (rr_solve_loads' derivation below) of
- * the ring's lanes [lo, hi): x[0] + 3 (x[p-1] - x[p]) - 3 (x[2p-1] - x[2p]) + (x[3p-1] - x[3p]),
- * 1; or 0 with nothing written while the period is unknown or fewer than 3 p + 1 are in. */
-static inline int rr_loads_extrap(const rr_loads_warm *w, int lo, int hi, double *out) {
+/* The start from the last `steps` steps at the same stage (rr_solve_loads' derivation below) of
+ * the lanes [lo, hi): the newest plus the increment from the solve before, extrapolated by a
+ * polynomial of degree steps - 1 through the same increment at the same stage of the last `steps`
+ * steps: x[0] + sum_j c_j d(jp - 1), c = (3, -3, 1) for three steps, (5, -10, 10, -5, 1) for
+ * five. 1; or 0 with nothing written while the period is unknown or fewer than steps p + 1 solves
+ * are in. */
+static inline int rr_loads_extrap(const rr_loads_warm *w, int steps, int lo, int hi, double *out) {
     const int p = w->period;
-    if (!(p > 0 && 3 * p < RR_LOADS_HIST && w->n > 3 * p))
+    if (!(p > 0 && steps * p < RR_LOADS_HIST && w->n > steps * p))
         return 0;
-    const double *h0 = rr_loads_hist(w, 0);
-    const double *h1 = rr_loads_hist(w, p - 1), *h2 = rr_loads_hist(w, p);
-    const double *h3 = rr_loads_hist(w, 2 * p - 1), *h4 = rr_loads_hist(w, 2 * p);
-    const double *h5 = rr_loads_hist(w, 3 * p - 1), *h6 = rr_loads_hist(w, 3 * p);
     for (int k = lo; k < hi; k++)
-        out[k - lo] = h0[k] + (3.0 * (h1[k] - h2[k]) - 3.0 * (h3[k] - h4[k]) + (h5[k] - h6[k]));
+        out[k - lo] = 0.0;
+    double cj = steps; /* (-1)^(j+1) binomial(steps, j) */
+    for (int j = 1; j <= steps; j++) {
+        const double *dj = rr_loads_diff(w, j * p - 1);
+        for (int k = lo; k < hi; k++)
+            out[k - lo] += cj * dj[k];
+        cj = -cj * (steps - j) / (j + 1);
+    }
+    for (int k = lo; k < hi; k++)
+        out[k - lo] += w->last[k];
     return 1;
 }
 

@@ -35,88 +35,125 @@
 #include "sim_tyre_v4.h"
 
 #if defined(__GNUC__)
+/* The share of the tolerance the bound may take with slopes from an earlier point: at the whole
+ * tolerance the frozen 9-DOF in the paper's sine at Ks x1.4 (11 cycles of a lightly damped roll
+ * response) drifted from the Newton solves by 4.7e-9 of a channel's range at 22 s (the roll rate;
+ * 1.4 % of the evaluations took new slopes), at 1/32 by 2.8e-10 (6.0 %), at 1/100 1.6e-10 (7.9 %,
+ * the drift of the Newton path itself from before its linearisation point moved). */
+#define RR_LOADS_STALE (1.0 / 32.0)
+/* The linear couple equations above with the forces fy, mz at the predicted loads zp and the
+ * slopes dfy, dmz (their error bound eps_i, 0 for the slopes at zp); 1 with *w and x set where the
+ * bound is within the share tf of the tolerance, else 0. Four lanes: the wheels. */
+static RR_V4_INLINE int loads_lin(const rr_loads_coef *kc, const rr_loads_warm *warm,
+                                  const double f0[4], const double cd[4], const double sd[4],
+                                  v4d zp, v4d fy, v4d mz, v4d dfy, v4d dmz, v4d eps, double tf,
+                                  double x[2], rr_wheel_loads *w) {
+    const v4d f0v = v4load(f0), cdv = v4load(cd);
+    const v4d t = cdv * (fy + dfy * (f0v - zp)), u = cdv * dfy;
+    const double A0 = t[0] + t[1], A1 = t[2] + t[3], sig0 = u[0] - u[1], sig1 = u[2] - u[3];
+    const double(*g)[2] = kc->g;
+    const double j00 = 1.0 + g[0][0] * sig0, j01 = g[0][1] * sig1;
+    const double j10 = g[1][0] * sig0, j11 = 1.0 + g[1][1] * sig1;
+    const double b0 = g[0][0] * A0 + g[0][1] * A1, b1 = g[1][0] * A0 + g[1][1] * A1;
+    const double det = j00 * j11 - j01 * j10;
+    if (!(fabs(det) > 1e-9))
+        return 0;
+    const double idet = 1.0 / det;
+    const double x0 = (j11 * b0 - j01 * b1) * idet, x1 = (j00 * b1 - j10 * b0) * idet;
+    /* the loads (left -x, right +x) and the acceptance: each wheel loaded at both ends and inside
+     * the band of the bounds, or lifted at both (no force either way) */
+    const v4d react = f0v - (v4d){x0, -x0, x1, -x1};
+    const v4l pos = react > v4splat(0.0), was = zp > v4splat(0.0);
+    const v4d fz = v4sel(pos, react, v4splat(0.0)); /* NaN: 0, and refused below */
+    const v4d lo = v4load(warm->kz_lo4), hi = v4load(warm->kz_hi4);
+    const v4l inband = (fz >= lo) & (fz <= hi) & (zp >= lo) & (zp <= hi);
+    const v4d dz = fz - zp;
+    const v4d e = v4abs(cdv) * (eps * v4abs(dz) + v4load(warm->kfy4) * dz * dz);
+    const double e0 = e[0] + e[1], e1 = e[2] + e[3];
+    if (v4any((was & ~inband) | (was ^ pos)) |
+        !(fabs(g[0][0]) * e0 + fabs(g[0][1]) * e1 <= tf * kc->tol[0]) |
+        !(fabs(g[1][1]) * e1 + fabs(g[1][0]) * e0 <= tf * kc->tol[1]) | !isfinite(x0 - x1))
+        return 0;
+    const v4d fyo = fy + dfy * dz, mzo = mz + dmz * dz, fysv = fyo * cdv, fxsv = -fyo * v4load(sd);
+    memcpy(w->fz, &fz, sizeof fz);
+    memcpy(w->fy, &fyo, sizeof fyo);
+    memcpy(w->mz, &mzo, sizeof mzo);
+    memcpy(w->fy_sv, &fysv, sizeof fysv);
+    memcpy(w->fx_sv, &fxsv, sizeof fxsv);
+    const double S0 = fysv[0] + fysv[1], S1 = fysv[2] + fysv[3];
+    w->J[0] = g[0][0] * S0 + g[0][1] * S1;
+    w->J[1] = -w->J[0];
+    w->J[2] = g[1][0] * S0 + g[1][1] * S1;
+    w->J[3] = -w->J[2];
+    w->res[0] = x0 - w->J[0];
+    w->res[1] = x1 - w->J[2];
+    w->iters = 1;
+    w->converged = 1;
+    x[0] = x0;
+    x[1] = x1;
+    return 1;
+}
+
 /* rr_solve_loads' result through the predicted linearisation above, or 0 with *w undefined and
- * c->loads unchanged (the caller then calls rr_solve_loads). alpha, gamma paired per axle. */
+ * c->loads unchanged but for its slopes (the caller then calls rr_solve_loads). alpha, gamma
+ * paired per axle (warm->fast). */
 static RR_V4_INLINE int rr_loads_fast(const rr_model *m, rr_model_cache *c, double h_rc,
                                       const double f0[4], const double alpha[4],
                                       const double gamma[4], const double cd[4], const double sd[4],
                                       rr_wheel_loads *w) {
     rr_loads_warm *warm = &c->loads;
-    double zp[4]; /* the predicted loads */
-    if (!(c->axles.lean && m->opts.load_path != RR_LOAD_PAPER && warm->kfy[0] > 0.0 &&
-          warm->kfy[1] > 0.0 && rr_loads_extrap(warm, 2, 6, zp)))
+    double zpa[4]; /* the predicted loads */
+    if (!(warm->fast && rr_loads_extrap(warm, 5, 2, 6, zpa)))
         return 0;
-    if (!(alpha[0] == alpha[1] && gamma[0] == gamma[1] && alpha[2] == alpha[3] &&
-          gamma[2] == gamma[3]))
-        return 0;
-    for (int i = 0; i < 4; i++) /* a lifted wheel's history is zeros: a prediction of 0 */
-        zp[i] = zp[i] > 0.0 ? zp[i] : 0.0;
+    const v4d zp0 = v4load(zpa);
+    const v4d zp = v4sel(zp0 > v4splat(0.0), zp0, v4splat(0.0)); /* a lifted wheel's: zeros */
+    memcpy(zpa, &zp, sizeof zp);
     const double al[2] = {alpha[0], alpha[2]}, ga[2] = {gamma[0], gamma[2]};
-    double fy[4], mz[4], dfy[4], dmz[4];
-    if (!axles_lean_body(&c->axles, al, ga, zp, m->u0, NULL, 1, dfy, dmz, fy, mz))
-        return 0;
-    if (!m->opts.aligning_moment)
-        for (int i = 0; i < 4; i++)
-            mz[i] = dmz[i] = 0.0;
-    /* the linear couple equations */
+    const int amz = m->opts.aligning_moment;
     const rr_loads_coef kc = rr_loads_coeffs(m, c, h_rc, f0);
-    double A[2], sig[2];
-    for (int b = 0; b < 2; b++) {
-        const int l = 2 * b, r = 2 * b + 1;
-        A[b] =
-            cd[l] * (fy[l] + dfy[l] * (f0[l] - zp[l])) + cd[r] * (fy[r] + dfy[r] * (f0[r] - zp[r]));
-        sig[b] = cd[l] * dfy[l] - cd[r] * dfy[r];
-    }
-    const double j00 = 1.0 + kc.g[0][0] * sig[0], j01 = kc.g[0][1] * sig[1];
-    const double j10 = kc.g[1][0] * sig[0], j11 = 1.0 + kc.g[1][1] * sig[1];
-    const double b0 = kc.g[0][0] * A[0] + kc.g[0][1] * A[1];
-    const double b1 = kc.g[1][0] * A[0] + kc.g[1][1] * A[1];
-    const double det = j00 * j11 - j01 * j10;
-    if (!(fabs(det) > 1e-9))
-        return 0;
-    const double idet = 1.0 / det;
-    const double x[2] = {(j11 * b0 - j01 * b1) * idet, (j00 * b1 - j10 * b0) * idet};
-    /* the acceptance */
-    double fz[4], dz[4], e[2];
-    for (int i = 0; i < 4; i++) {
-        const int a = i >> 1;
-        const double react = f0[i] - ((i & 1) ? -x[a] : x[a]);
-        fz[i] = react > 0 ? react : 0.0; /* NaN: 0, and zp > 0 or the bound below refuses */
-        if (zp[i] > 0.0) {
-            if (!(fz[i] >= warm->kz_lo[a] && fz[i] <= warm->kz_hi[a] && zp[i] >= warm->kz_lo[a] &&
-                  zp[i] <= warm->kz_hi[a]))
-                return 0;
-        } else if (fz[i] > 0.0) {
+    double fy[4], mz[4], dfy[4], dmz[4], x[2];
+    const int tried = warm->ref_ok; /* a plain evaluation on the earlier slopes first */
+    int stale = 0;
+    if (tried) {
+        /* the slopes of the last linearisation point (all four loads in the band), off by at most
+         * eps_i = K |zp_i - z_i| + K_alpha |alpha - alpha_ref| + K_gamma |gamma - gamma_ref| (the
+         * mean value theorem; loads_lin checks zp in the band) */
+        if (!axles_lean_body(&c->axles, al, ga, zpa, m->u0, NULL, 0, NULL, NULL, fy, mz))
             return 0;
+        const v4d eps = v4load(warm->kfy4) * v4splat(2.0) * v4abs(zp - v4load(warm->ref_z)) +
+                        v4pair(warm->kfa[0] * fabs(al[0] - warm->ref_al[0]) +
+                                   warm->kfg[0] * fabs(ga[0] - warm->ref_ga[0]),
+                               warm->kfa[1] * fabs(al[1] - warm->ref_al[1]) +
+                                   warm->kfg[1] * fabs(ga[1] - warm->ref_ga[1]));
+        stale = loads_lin(&kc, warm, f0, cd, sd, zp, v4load(fy), amz ? v4load(mz) : v4splat(0.0),
+                          v4load(warm->ref_dfy), v4load(warm->ref_dmz), eps, RR_LOADS_STALE, x, w);
+    }
+    if (!stale) { /* new slopes at zp: the linearisation is exact to first order */
+        if (!axles_lean_body(&c->axles, al, ga, zpa, m->u0, NULL, 1, dfy, dmz, fy, mz))
+            return 0;
+        if (!amz)
+            for (int i = 0; i < 4; i++)
+                mz[i] = dmz[i] = 0.0;
+        /* kept for reuse where all four loads lie in the band and the mixed bounds exist */
+        const v4l in = (zp >= v4load(warm->kz_lo4)) & (zp <= v4load(warm->kz_hi4));
+        warm->ref_ok = v4all(in) && warm->kfa[0] >= 0.0 && warm->kfa[1] >= 0.0 &&
+                       warm->kfg[0] >= 0.0 && warm->kfg[1] >= 0.0;
+        for (int i = 0; i < 4; i++) {
+            warm->ref_z[i] = zpa[i];
+            warm->ref_dfy[i] = dfy[i];
+            warm->ref_dmz[i] = dmz[i];
         }
-        dz[i] = fz[i] - zp[i];
-    }
-    for (int b = 0; b < 2; b++)
-        e[b] = 0.5 * warm->kfy[b] *
-               (fabs(cd[2 * b]) * dz[2 * b] * dz[2 * b] +
-                fabs(cd[2 * b + 1]) * dz[2 * b + 1] * dz[2 * b + 1]);
-    for (int a = 0; a < 2; a++)
-        if (!(fabs(kc.g[a][a]) * e[a] + fabs(kc.g[a][1 - a]) * e[1 - a] <= kc.tol[a]))
+        for (int a = 0; a < 2; a++) {
+            warm->ref_al[a] = al[a];
+            warm->ref_ga[a] = ga[a];
+        }
+        warm->slopes++;
+        warm->evals += tried;
+        if (!loads_lin(&kc, warm, f0, cd, sd, zp, v4load(fy), v4load(mz), v4load(dfy), v4load(dmz),
+                       v4splat(0.0), 1.0, x, w))
             return 0;
-    if (!(isfinite(x[0]) && isfinite(x[1])))
-        return 0;
-    for (int i = 0; i < 4; i++) {
-        w->fz[i] = fz[i];
-        w->fy[i] = fy[i] + dfy[i] * dz[i];
-        w->mz[i] = mz[i] + dmz[i] * dz[i];
-        w->fy_sv[i] = w->fy[i] * cd[i];
-        w->fx_sv[i] = -w->fy[i] * sd[i];
     }
-    const double S0 = w->fy_sv[0] + w->fy_sv[1], S1 = w->fy_sv[2] + w->fy_sv[3];
-    w->J[0] = kc.g[0][0] * S0 + kc.g[0][1] * S1;
-    w->J[1] = -w->J[0];
-    w->J[2] = kc.g[1][0] * S0 + kc.g[1][1] * S1;
-    w->J[3] = -w->J[2];
-    w->res[0] = x[0] - w->J[0];
-    w->res[1] = x[1] - w->J[2];
-    w->iters = 1;
-    w->converged = 1;
-    rr_loads_push(warm, x, fz);
+    rr_loads_push(warm, x, w->fz);
     warm->solves++;
     warm->evals++;
     warm->linear++;

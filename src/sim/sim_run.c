@@ -383,6 +383,7 @@ int rr_simulate(const rr_model *m, const rr_maneuver *man, const rr_sim_opts *o,
     res->n_load_solves = mc.loads.solves;
     res->n_load_evals = mc.loads.evals;
     res->n_load_linear = mc.loads.linear;
+    res->n_load_slopes = mc.loads.slopes;
     if (rolled) {
         mark_tipping(traj, res->metrics.t_tipping, res->metrics.t_rolled_over);
         if (m->opts.after_rollover == RR_AFTER_TIP)

@@ -126,7 +126,10 @@ static int tyre_forces4_dfz(const rr_model *m, const rr_model_cache *c, const do
  * chain-rule path. */
 static void loads_curvature(const rr_model *m, const rr_model_cache *c, rr_loads_warm *w) {
     enum { NZ = 16, NA = 17, NG = 7 };
-    double kmax[2] = {0.0, 0.0}, zg[NZ][2];
+    const double hm = 1e-5; /* the step of the mixed derivatives' central differences, rad */
+    double kmax[2] = {0.0, 0.0}, kamax[2] = {0.0, 0.0}, kgmax[2] = {0.0, 0.0}, zg[NZ][2];
+    int mixed = 1; /* 0 once an evaluation of the mixed derivatives fell off the four-lane path */
+    w->kfa[0] = w->kfa[1] = w->kfg[0] = w->kfg[1] = -1.0;
     for (int a = 0; a < 2; a++) {
         w->kz_lo[a] = 0.01 * c->tyre[a].fz0p;
         w->kz_hi[a] = 4.0 * c->tyre[a].fz0p;
@@ -163,13 +166,41 @@ static void loads_curvature(const rr_model *m, const rr_model_cache *c, rr_loads
                     const double k = fabs(dfy[1][i] - dfy[0][i]) / (2e-4 * z[i]);
                     kmax[i >> 1] = k > kmax[i >> 1] ? k : kmax[i >> 1]; /* NaN: left out */
                 }
+                /* the mixed derivatives: dFy/dFz at alpha -+ hm, gamma -+ hm */
+                double dm[4][4];
+                for (int k = 0; k < 4 && mixed; k++) {
+                    const double ak = al + (k == 0 ? -hm : k == 1 ? hm : 0.0);
+                    const double gk = g + (k == 2 ? -hm : k == 3 ? hm : 0.0);
+                    const double a2[2] = {ak, ak}, g2[2] = {gk, gk};
+                    mixed = rr_tyre_eval_axles_dfz(&c->axles, a2, g2, z, m->u0, f, dm[k], dmz);
+                }
+                for (int i = 0; i < 4 && mixed; i++) {
+                    const double ka = fabs(dm[1][i] - dm[0][i]) / (2.0 * hm);
+                    const double kg = fabs(dm[3][i] - dm[2][i]) / (2.0 * hm);
+                    kamax[i >> 1] = ka > kamax[i >> 1] ? ka : kamax[i >> 1];
+                    kgmax[i >> 1] = kg > kgmax[i >> 1] ? kg : kgmax[i >> 1];
+                }
             }
         }
     }
-    if (same) /* both axles' lanes held loads of the one tyre */
+    if (same) { /* both axles' lanes held loads of the one tyre */
         kmax[0] = kmax[1] = fmax(kmax[0], kmax[1]);
-    for (int a = 0; a < 2; a++)
+        kamax[0] = kamax[1] = fmax(kamax[0], kamax[1]);
+        kgmax[0] = kgmax[1] = fmax(kgmax[0], kgmax[1]);
+    }
+    for (int a = 0; a < 2; a++) {
         w->kfy[a] = kmax[a] > 0.0 && isfinite(kmax[a]) ? 2.0 * kmax[a] : -1.0;
+        w->kfa[a] = mixed && kamax[a] > 0.0 && isfinite(kamax[a]) ? 2.0 * kamax[a] : -1.0;
+        w->kfg[a] = mixed && kgmax[a] >= 0.0 && isfinite(kgmax[a]) ? 2.0 * kgmax[a] : -1.0;
+    }
+    for (int i = 0; i < 4; i++) {
+        w->kfy4[i] = 0.5 * w->kfy[i >> 1];
+        w->kz_lo4[i] = w->kz_lo[i >> 1];
+        w->kz_hi4[i] = w->kz_hi[i >> 1];
+    }
+    /* rr_loads_fast: both axles paired (the paper's slip formula), the couple, the bounds */
+    w->fast = c->axles.lean && m->opts.load_path != RR_LOAD_PAPER &&
+              m->opts.slip == RR_SLIP_PAPER && w->kfy[0] > 0.0 && w->kfy[1] > 0.0;
 }
 
 /* Tyre loads without wheel dynamics (frozen 9-DOF, 3-DOF): the derivation is in sim_internal.h.
@@ -252,17 +283,16 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
     const int couple = m->opts.load_path != RR_LOAD_PAPER;
     double x[2] = {0.0, 0.0}, dfy[4], dmz[4];
     if (couple && warm && warm->n > 0) {
-        const double *x0 = rr_loads_hist(warm, 0);
+        const double *x0 = rr_loads_newest(warm);
         x[0] = x0[0];
         x[1] = x0[1];
         double px[2] = {x[0], x[1]};
-        /* the newest plus the change from the solve before at the same stage, extrapolated
+        /* the newest plus the increment from the solve before at the same stage, extrapolated
          * quadratically over the last three steps (a smooth function of the step) */
-        if (!rr_loads_extrap(warm, 0, 2, px) && warm->n >= 3) {
-            /* else the newest plus the change two solves back */
-            const double *h1 = rr_loads_hist(warm, 1), *h2 = rr_loads_hist(warm, 2);
+        if (!rr_loads_extrap(warm, 3, 0, 2, px) && warm->n >= 3) {
+            const double *d1 = rr_loads_diff(warm, 1); /* else the increment two solves back */
             for (int a = 0; a < 2; a++)
-                px[a] += h1[a] - h2[a];
+                px[a] += d1[a];
         }
         if (isfinite(px[0]) && isfinite(px[1])) {
             x[0] = px[0];
