@@ -18,6 +18,7 @@
 #include "rollreplay/rr_sim.h"
 #include "rr_test.h"
 #include "sim/sim_internal.h"
+#include "sim/sim_loads_v4.h"
 
 static rr_tyre_params g_tyre;
 
@@ -746,6 +747,73 @@ static void test_load_solve_residual(void) {
     RR_CHECK(worst_old > 1e-6); /* what the solve replaced did not satisfy the equations */
 }
 
+/* rr_loads (sim_loads_v4.h), the models' path: a run's solves in RK4's order (period 4; the
+ * loads, slips and cambers smooth functions of each stage's time, k2 and k3 at the same time with
+ * states apart by a small stage term), up to and across wheel lift. Each result is re-evaluated
+ * against its own equations (loads_residual, the tyres taken afresh at the returned loads: within
+ * the solve's tolerance, 1e-12 of the axle load) and against a cold Newton solve of the same inputs
+ * (the same root, within the tolerance's reach); past the warm-up the prediction takes the solves
+ * (one evaluation, no Newton iteration), most of them on earlier slopes. */
+static void test_load_solve_fast(void) {
+    for (int kind = 0; kind < 2; kind++) {
+        rr_model m;
+        make_model(&m, kind ? RR_MODEL_3DOF : RR_MODEL_9DOF, 1, RR_LOAD_ROLL_AXIS);
+        rr_model_cache c;
+        rr_model_cache_init(&m, &c);
+        c.loads.period = 4;
+        const double dt = 1e-3, at[4] = {0.5, 0.5, 1.0, 1.0}, sk[4] = {1.0, 1.2, 0.9, 1.0};
+        double worst = 0.0, worst_cold = 0.0;
+        int n = 0, n_lift = 0;
+        const int N = 8000; /* 2 s */
+        for (int k = 0; k < N; k++) {
+            const int st = k % 4;
+            const double t = (k / 4) * dt + at[st] * dt, wt = 2.0 * RR_PI * 0.46 * t;
+            /* a load transfer of up to 1.1 x the static load: the inner wheels lift at its peaks */
+            const double tr = 1.1 * sin(wt) * (1.0 + 1e-4 * sk[st]), phi = 0.08 * sin(wt - 0.3);
+            const double dsteer = 0.07 * sin(wt + 0.2) * (1.0 + 1e-5 * sk[st]);
+            const double delta[4] = {dsteer, dsteer, m.veh.c_delta_phi * phi,
+                                     m.veh.c_delta_phi * phi};
+            double al[4], ga[4], cd[4], sd[4], f0[4];
+            for (int i = 0; i < 4; i++) {
+                al[i] = (0.6 * sin(wt + 0.1) + 0.4 * c.xi[i] * cos(wt)) / m.u0 - delta[i];
+                ga[i] = m.veh.c_gamma * phi;
+                cd[i] = cos(delta[i]);
+                sd[i] = sin(delta[i]);
+                f0[i] = c.fz0[i] * (1.0 + ((i & 1) ? tr : -tr) * (i < 2 ? 0.85 : 1.0));
+            }
+            const double h = m.veh.hra + (kind ? 0.0 : 0.004 * sin(wt));
+            rr_wheel_loads w, wc;
+            rr_loads(&m, &c, h, f0, al, ga, cd, sd, &w);
+            RR_CHECK(w.converged == 1);
+            worst = fmax(worst, loads_residual(&m, &c, h, f0, al, ga, cd, sd, w.fz, w.J));
+            rr_loads_warm cold;
+            memset(&cold, 0, sizeof cold);
+            RR_CHECK(rr_solve_loads(&m, &c, h, f0, al, ga, cd, sd, &cold, &wc) == 1);
+            for (int i = 0; i < 4; i++) {
+                const double scale = fabs(f0[i & ~1]) + fabs(f0[i | 1]);
+                worst_cold = fmax(worst_cold, fabs(w.fz[i] - wc.fz[i]) / scale);
+                n_lift += w.fz[i] == 0.0;
+            }
+            n++;
+        }
+        const rr_loads_warm *wm = &c.loads;
+        fprintf(stderr,
+                "  %s: %d solves (%d lifted wheels), residual <= %.2e of the axle load, %.2e from "
+                "a cold Newton solve; %ld by the prediction, %ld of them with new slopes, %ld "
+                "tyre evaluations\n",
+                kind ? "3-DOF" : "9-DOF frozen", n, n_lift, worst, worst_cold, wm->linear,
+                wm->slopes, wm->evals);
+        RR_CHECK(worst < 1e-12);
+        /* each within the tolerance of the root: |dx| <= 2 tol / (1 - |dG/dS dS/dx|), the
+         * contraction at most 0.6 */
+        RR_CHECK(worst_cold < 5e-12);
+        RR_CHECK(n_lift > 100);
+        /* at a lift-off and touch-down the clipped loads are not smooth: the Newton fallback */
+        RR_CHECK(wm->solves == N && wm->linear > N * 85 / 100);
+        RR_CHECK(wm->slopes < N / 4);
+    }
+}
+
 int main(void) {
     rr_diag d;
     if (rr_tir_load(rr_test_src("assets/tyres/PacejkaBook_Defaults.tir"), &g_tyre, &d) != RR_OK) {
@@ -763,6 +831,7 @@ int main(void) {
     RR_RUN(test_roll_gradient);
     RR_RUN(test_yaw_gain_bicycle);
     RR_RUN(test_load_solve_residual);
+    RR_RUN(test_load_solve_fast);
     RR_RUN(test_frozen_vs_segel);
     RR_RUN(test_paper_roll_gap);
     RR_RUN(test_paper_softer_vehicle_lower_rcf);

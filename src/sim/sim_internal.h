@@ -228,7 +228,10 @@ static inline void rr_link_couple(const rr_model *m, const rr_model_cache *c, do
  * x_j-1. Each d is one stage's increment, a smooth function of the step, so the start misses by
  * O(h^3) in the step's scale: in the bench sine (frozen) 5e-8 N median, 1e-4 N at the 99th
  * percentile, against 2e-3 and 4e-2 N for the former newest + (x_k-2 - x_k-3), which remains the
- * start for other orders (and until 3 period + 1 solves are in).
+ * start for other orders (and until 3 period + 1 solves are in). In a run the models take their
+ * loads through rr_loads_fast first (sim_loads_v4.h: the tyres linearised at loads predicted the
+ * same way, by a quartic over five steps: the quadratic left a constant bias of 2.2e-7 N at two of
+ * RK4's four stages, the quartic 1e-10 to 1e-8 N); this solve is its fallback.
  *
  * The one-step acceptance. After a Newton step dx from x0 with the chain-rule dFy/dFz of the
  * evaluation at x0, the load of wheel i changes by dz_i = -+dx_a (exactly), and the forces at x1
