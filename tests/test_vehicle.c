@@ -755,9 +755,19 @@ static void test_load_solve_residual(void) {
  * (the same root, within the tolerance's reach); past the warm-up the prediction takes the solves
  * (one evaluation, no Newton iteration), most of them on earlier slopes. */
 static void test_load_solve_fast(void) {
-    for (int kind = 0; kind < 2; kind++) {
+    /* the lean MF 6.1 set (the four-lane kernel, chain-rule slopes) and a full one
+     * (rr_tyre_forces4, forward-difference slopes) */
+    rr_tyre_params full;
+    rr_diag d;
+    RR_CHECK(rr_tir_load(rr_test_src("assets/tyres/Sedan_Pac02Tire.tir"), &full, &d) == RR_OK);
+    for (int run = 0; run < 4; run++) {
+        const int kind = run & 1, lean = run < 2;
         rr_model m;
         make_model(&m, kind ? RR_MODEL_3DOF : RR_MODEL_9DOF, 1, RR_LOAD_ROLL_AXIS);
+        if (!lean) {
+            m.veh.tyre[0] = m.veh.tyre[1] = full;
+            m.veh.tyre_radius = full.UNLOADED_RADIUS;
+        }
         rr_model_cache c;
         rr_model_cache_init(&m, &c);
         c.loads.period = 4;
@@ -798,11 +808,12 @@ static void test_load_solve_fast(void) {
         }
         const rr_loads_warm *wm = &c.loads;
         fprintf(stderr,
-                "  %s: %d solves (%d lifted wheels), residual <= %.2e of the axle load, %.2e from "
-                "a cold Newton solve; %ld by the prediction, %ld of them with new slopes, %ld "
+                "  %s, %s: %d solves (%d lifted wheels), residual <= %.2e of the axle load, %.2e "
+                "from a cold Newton solve; %ld by the prediction, %ld of them with new slopes, %ld "
                 "tyre evaluations\n",
-                kind ? "3-DOF" : "9-DOF frozen", n, n_lift, worst, worst_cold, wm->linear,
-                wm->slopes, wm->evals);
+                kind ? "3-DOF" : "9-DOF frozen", lean ? "lean MF 6.1" : "Sedan_Pac02Tire", n,
+                n_lift, worst, worst_cold, wm->linear, wm->slopes, wm->evals);
+        RR_CHECK(wm->fast == (lean ? 1 : 2));
         RR_CHECK(worst < 1e-12);
         /* each within the tolerance of the root: |dx| <= 2 tol / (1 - |dG/dS dS/dx|), the
          * contraction at most 0.6 */

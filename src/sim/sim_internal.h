@@ -34,10 +34,13 @@ typedef struct rr_loads_warm {
      * on the same band and every slip and camber angle, measured with kfy (-1: none), for
      * rr_loads_fast's slopes from an earlier linearisation point (sim_loads_v4.h). */
     double kfa[2], kfg[2];
-    int fast; /* rr_loads_fast applies to this run (set with the bounds) */
+    /* rr_loads_fast in this run (set with the bounds): 0 not yet known, 1 through the four-lane
+     * kernel, 2 through rr_tyre_forces4 and forward differences (the other tyre sets), -1 not */
+    int fast;
     /* That point: loads, slip and camber angles, and the slopes dFy/dFz, dMz/dFz there (ref_ok 0:
      * none to reuse). */
     double ref_z[4], ref_al[2], ref_ga[2], ref_dfy[4], ref_dmz[4];
+    double ref_efd[4]; /* the bound of those slopes' own error (forward differences; else 0) */
     int ref_ok;
     long solves, evals, linear; /* solves, tyre evaluations, solves accepted after one step */
     long slopes;                /* rr_loads_fast: evaluations with dFy/dFz (new slopes) */
@@ -298,6 +301,10 @@ static inline rr_loads_coef rr_loads_coeffs(const rr_model *m, const rr_model_ca
 int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, const double f0[4],
                    const double alpha[4], const double gamma[4], const double cd[4],
                    const double sd[4], rr_loads_warm *warm, rr_wheel_loads *w);
+
+/* 1 if rr_loads_fast applies to the run, measuring the tyres' bounds (rr_loads_warm) once the
+ * history for its prediction is in; 0 not (yet) (sim_wheel.c). */
+int rr_loads_fast_init(const rr_model *m, rr_model_cache *c);
 
 /* Copies the per-wheel steer, loads, forces, slip and camber into out and computes the LTR per
  * axle and whole from the loads (gap and lift flags are the model's to set). */

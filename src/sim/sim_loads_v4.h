@@ -103,8 +103,9 @@ static RR_V4_INLINE int rr_loads_fast(const rr_model *m, rr_model_cache *c, doub
                                       rr_wheel_loads *w) {
     rr_loads_warm *warm = &c->loads;
     double zpa[4]; /* the predicted loads */
-    if (!(warm->fast && rr_loads_extrap(warm, 5, 2, 6, zpa)))
+    if (!((warm->fast > 0 || rr_loads_fast_init(m, c)) && rr_loads_extrap(warm, 5, 2, 6, zpa)))
         return 0;
+    const int lean = warm->fast == 1;
     const v4d zp0 = v4load(zpa);
     const v4d zp = v4sel(zp0 > v4splat(0.0), zp0, v4splat(0.0)); /* a lifted wheel's: zeros */
     memcpy(zpa, &zp, sizeof zp);
@@ -112,32 +113,67 @@ static RR_V4_INLINE int rr_loads_fast(const rr_model *m, rr_model_cache *c, doub
     const int amz = m->opts.aligning_moment;
     const rr_loads_coef kc = rr_loads_coeffs(m, c, h_rc, f0);
     double fy[4], mz[4], dfy[4], dmz[4], x[2];
-    const int tried = warm->ref_ok; /* a plain evaluation on the earlier slopes first */
+    /* a plain evaluation on the earlier slopes first, where each wheel is loaded or lifted at
+     * both points */
+    const int tried =
+        warm->ref_ok && !v4any((v4load(warm->ref_z) > v4splat(0.0)) ^ (zp > v4splat(0.0)));
     int stale = 0;
     if (tried) {
-        /* the slopes of the last linearisation point (all four loads in the band), off by at most
+        /* the slopes of the last linearisation point (its loads in the band), off by at most
          * eps_i = K |zp_i - z_i| + K_alpha |alpha - alpha_ref| + K_gamma |gamma - gamma_ref| (the
-         * mean value theorem; loads_lin checks zp in the band) */
-        if (!axles_lean_body(&c->axles, al, ga, zpa, m->u0, NULL, 0, NULL, NULL, fy, mz))
-            return 0;
-        const v4d eps = v4load(warm->kfy4) * v4splat(2.0) * v4abs(zp - v4load(warm->ref_z)) +
-                        v4pair(warm->kfa[0] * fabs(al[0] - warm->ref_al[0]) +
-                                   warm->kfg[0] * fabs(ga[0] - warm->ref_ga[0]),
-                               warm->kfa[1] * fabs(al[1] - warm->ref_al[1]) +
-                                   warm->kfg[1] * fabs(ga[1] - warm->ref_ga[1]));
+         * mean value theorem; loads_lin checks zp in the band), plus their own error there */
+        if (lean) {
+            if (!axles_lean_body(&c->axles, al, ga, zpa, m->u0, NULL, 0, NULL, NULL, fy, mz))
+                return 0;
+        } else {
+            rr_tyre_forces4(m, c, alpha, gamma, zpa, fy, mz);
+        }
+        const v4d eps = v4sel(zp > v4splat(0.0),
+                              v4load(warm->kfy4) * v4splat(2.0) * v4abs(zp - v4load(warm->ref_z)) +
+                                  v4pair(warm->kfa[0] * fabs(al[0] - warm->ref_al[0]) +
+                                             warm->kfg[0] * fabs(ga[0] - warm->ref_ga[0]),
+                                         warm->kfa[1] * fabs(al[1] - warm->ref_al[1]) +
+                                             warm->kfg[1] * fabs(ga[1] - warm->ref_ga[1])) +
+                                  v4load(warm->ref_efd),
+                              v4splat(0.0)); /* a wheel lifted at both: no force, no slope */
         stale = loads_lin(&kc, warm, f0, cd, sd, zp, v4load(fy), amz ? v4load(mz) : v4splat(0.0),
                           v4load(warm->ref_dfy), v4load(warm->ref_dmz), eps, RR_LOADS_STALE, x, w);
     }
-    if (!stale) { /* new slopes at zp: the linearisation is exact to first order */
-        if (!axles_lean_body(&c->axles, al, ga, zpa, m->u0, NULL, 1, dfy, dmz, fy, mz))
-            return 0;
-        if (!amz)
+    if (!stale) { /* new slopes at zp */
+        v4d efd = v4splat(0.0);
+        if (lean) { /* the chain rule: exact to first order */
+            if (!axles_lean_body(&c->axles, al, ga, zpa, m->u0, NULL, 1, dfy, dmz, fy, mz))
+                return 0;
+            if (!amz)
+                for (int i = 0; i < 4; i++)
+                    mz[i] = dmz[i] = 0.0;
+        } else {
+            /* a forward difference, step dz = 1e-6 max(z, 100 N): off by at most K dz / 2 (K >=
+             * |d2Fy/dFz2|) and the rounding of the two forces over dz (1e-14 of them, relative:
+             * above the few ulp of rr_tyre_forces4); none for a lifted wheel (no force) */
+            if (!tried)
+                rr_tyre_forces4(m, c, alpha, gamma, zpa, fy, mz);
+            double zq[4], fyq[4], mzq[4], e4[4];
             for (int i = 0; i < 4; i++)
-                mz[i] = dmz[i] = 0.0;
-        /* kept for reuse where all four loads lie in the band and the mixed bounds exist */
-        const v4l in = (zp >= v4load(warm->kz_lo4)) & (zp <= v4load(warm->kz_hi4));
+                zq[i] = zpa[i] + 1e-6 * (zpa[i] > 100.0 ? zpa[i] : 100.0);
+            rr_tyre_forces4(m, c, alpha, gamma, zq, fyq, mzq);
+            warm->evals++;
+            for (int i = 0; i < 4; i++) {
+                const double dz = zq[i] - zpa[i];
+                const int ld = zpa[i] > 0.0;
+                dfy[i] = ld ? (fyq[i] - fy[i]) / dz : 0.0;
+                dmz[i] = ld ? (mzq[i] - mz[i]) / dz : 0.0;
+                e4[i] = ld ? warm->kfy4[i] * dz + 1e-14 * (fabs(fy[i]) + fabs(fyq[i])) / dz : 0.0;
+            }
+            efd = v4load(e4);
+        }
+        /* kept for reuse where each load lies in the band or the wheel is lifted, and the mixed
+         * bounds exist */
+        const v4l in =
+            ((zp >= v4load(warm->kz_lo4)) & (zp <= v4load(warm->kz_hi4))) | (zp <= v4splat(0.0));
         warm->ref_ok = v4all(in) && warm->kfa[0] >= 0.0 && warm->kfa[1] >= 0.0 &&
                        warm->kfg[0] >= 0.0 && warm->kfg[1] >= 0.0;
+        memcpy(warm->ref_efd, &efd, sizeof efd);
         for (int i = 0; i < 4; i++) {
             warm->ref_z[i] = zpa[i];
             warm->ref_dfy[i] = dfy[i];
@@ -148,9 +184,9 @@ static RR_V4_INLINE int rr_loads_fast(const rr_model *m, rr_model_cache *c, doub
             warm->ref_ga[a] = ga[a];
         }
         warm->slopes++;
-        warm->evals += tried;
+        warm->evals += lean ? tried : 0; /* (the non-lean one counted its step above) */
         if (!loads_lin(&kc, warm, f0, cd, sd, zp, v4load(fy), v4load(mz), v4load(dfy), v4load(dmz),
-                       v4splat(0.0), 1.0, x, w))
+                       efd, 1.0, x, w))
             return 0;
     }
     rr_loads_push(warm, x, w->fz);
