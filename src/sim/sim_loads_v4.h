@@ -4,11 +4,13 @@
  * rr_solve_loads (sim_wheel.c, derivation in sim_internal.h) linearises the tyres at a start x0
  * of the couples: its loads f0 -+ x0 need this derivative's f0 (spring forces, roll moment), so
  * the tyre evaluation waits for them, and its Newton step for the evaluation. Here the
- * linearisation point is a prediction of the loads themselves, the same extrapolation over the
- * last three steps at the same stage (rr_loads_extrap) applied to the four converged loads. It
- * needs nothing of the derivative but the slip and camber angles, so the tyres (the four-lane
- * kernel with dFy/dFz, sim_tyre_v4.h, taken into the derivative's body) run beside the body's
- * sines, springs and mass matrix, as in the free model, where the loads are states.
+ * linearisation point is a prediction of the loads themselves: the extrapolation of the
+ * increments over the last five steps at the same stage (rr_loads_extrap, a quartic; the
+ * quadratic over three left a constant 2.2e-7 N bias at two of RK4's four stages in the bench
+ * sine, the quartic misses by 1e-10 to 1e-8 N). It needs nothing of the derivative but the slip
+ * and camber angles, so the tyres (the four-lane kernel, sim_tyre_v4.h, taken into the
+ * derivative's body) run beside the body's sines, springs and mass matrix, as in the free model,
+ * where the loads are states.
  *
  * With the forces linearised at the predicted loads z~_i, Fy_i(z) = Fy~_i + Fy'_i (z - z~_i), and
  * the loads z_i = f0_i -+ x_a (left -, right +), the couple equations x = G(S) are linear in x:
@@ -16,16 +18,23 @@
  *     A_b = sum_{i in b} cd_i (Fy~_i + Fy'_i (f0_i - z~_i)),  sigma_b = cd_l Fy'_l - cd_r Fy'_r,
  *     (I + g diag(sigma)) x = g A,  g = dG/dS (rr_loads_coeffs),
  * a 2x2 system solved directly (the Jacobian of rr_solve_loads' Newton step, I - g dS/dx, with
- * dS_b/dx_b = -sigma_b). Its solution is accepted by rr_solve_loads' one-step bound with each
- * wheel's own load change dz_i = z_i - z~_i (there dz = -+dx for both wheels of an axle): the
- * linearised forces miss the true ones by at most K_a dz_i^2 / 2, so the residual is at most
- *     |R_a| <= |g_aa| e_a + |g_ab| e_b,  e_b = (|cd_b,l| dz_b,l^2 + |cd_b,r| dz_b,r^2) K_b / 2,
+ * dS_b/dx_b = -sigma_b). With slopes s_i off the true Fy'_i(z~) by at most eps_i, the linearised
+ * forces miss the true ones by at most eps_i |dz_i| + K_a dz_i^2 / 2 (dz_i = z_i - z~_i, K_a >=
+ * |d2Fy/dFz2|), so the residual is at most
+ *     |R_a| <= |g_aa| e_a + |g_ab| e_b,  e_b = sum_{i in b} |cd_i| (eps_i |dz_i| + K_b dz_i^2 / 2),
  * accepted where that is within both axles' tolerance, each wheel's two loads lie in the band
- * where K holds (or it is lifted at both: no force, exactly) and the solution is finite. Else, and
- * where the prediction does not apply (the first 3 p + 1 solves of a run, the period unknown,
- * DOPRI5, the paper load path, a tyre off the four-lane path), rr_solve_loads as before.
- * The results differ from rr_solve_loads' within the tolerance (both meet it): the frozen and
- * 3-DOF fingerprints changed with this path (issue 16), the paper results within 1e-9. */
+ * where K holds (or it is lifted at both: no force, exactly) and the solution is finite.
+ * The slopes: those of the last point where they were taken (loads z^, angles alpha^, gamma^),
+ * eps_i = K |z~_i - z^_i| + K_alpha |alpha - alpha^| + K_gamma |gamma - gamma^| + their own error
+ * there (the mean value theorem; K_alpha, K_gamma bound the mixed derivatives, measured with K per
+ * run), with the bound held to RR_LOADS_STALE of the tolerance; where that fails, new slopes at z~
+ * (the chain rule in the four-lane kernel, eps 0; for the other tyre sets a forward difference
+ * through rr_tyre_forces4, eps its truncation and rounding). Else, and where the prediction does
+ * not apply (a run's first 5 p + 1 solves, the period unknown, DOPRI5, the paper load path, the
+ * atan2 slip), rr_solve_loads as before. The results differ from rr_solve_loads' within the
+ * tolerance (both meet it): the frozen and 3-DOF fingerprints changed with this path (issue 16);
+ * against a Newton reference at 1e-14 the paper scenes lie within 3e-10 of a channel's range, as
+ * the Newton path does. */
 #ifndef RR_SIM_LOADS_V4_H
 #define RR_SIM_LOADS_V4_H
 
