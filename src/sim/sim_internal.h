@@ -15,12 +15,18 @@
  * breaks (split steps, a countersteer's extra derivative) it is still a start near the root. Each
  * solve keeps six lanes: the couples (J_1, J_3) in [0..1], the four wheel loads in [2..5]. */
 #define RR_LOADS_HIST 32 /* a power of two */
+/* Steps of rr_loads_fast's prediction of the loads (rr_loads_extrap): the increments' polynomial
+ * of degree 6 through the last seven steps. In the bench sine (frozen) 5, 6 and 7 steps left
+ * 5.9 %, 2.4 % and 1.0 % of the solves to new slopes (the start misses the slopes' bound less
+ * often), each within 3.5e-10 of a 1e-14 Newton reference in every scene. Needs 7 period <
+ * RR_LOADS_HIST. */
+#define RR_LOADS_STEPS 7
 typedef struct rr_loads_warm {
     double last[6];             /* the newest solve */
     double d[RR_LOADS_HIST][6]; /* increments, a ring: rr_loads_diff */
     int head;                   /* where the newest increment is */
     int n;                      /* how many solves are in: 0 a cold start (x = 0) */
-    /* The integrator's solves per step, at most (RR_LOADS_HIST - 1) / 5; 0: unknown.
+    /* The integrator's solves per step, at most (RR_LOADS_HIST - 1) / RR_LOADS_STEPS; 0: unknown.
      * rr_simulate sets 4 for RK4 and 0 for DOPRI5, whose adaptive steps (8 ms in the bench sine)
      * change the stage increments too much: 6 gave 3.9 tyre evaluations per solve there, 0
      * gives 3.4. */
@@ -233,8 +239,7 @@ static inline void rr_link_couple(const rr_model *m, const rr_model_cache *c, do
  * percentile, against 2e-3 and 4e-2 N for the former newest + (x_k-2 - x_k-3), which remains the
  * start for other orders (and until 3 period + 1 solves are in). In a run the models take their
  * loads through rr_loads_fast first (sim_loads_v4.h: the tyres linearised at loads predicted the
- * same way, by a quartic over five steps: the quadratic left a constant bias of 2.2e-7 N at two of
- * RK4's four stages, the quartic 1e-10 to 1e-8 N); this solve is its fallback.
+ * same way over RR_LOADS_STEPS steps); this solve is its fallback.
  *
  * The one-step acceptance. After a Newton step dx from x0 with the chain-rule dFy/dFz of the
  * evaluation at x0, the load of wheel i changes by dz_i = -+dx_a (exactly), and the forces at x1

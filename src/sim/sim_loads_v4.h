@@ -5,10 +5,10 @@
  * of the couples: its loads f0 -+ x0 need this derivative's f0 (spring forces, roll moment), so
  * the tyre evaluation waits for them, and its Newton step for the evaluation. Here the
  * linearisation point is a prediction of the loads themselves: the extrapolation of the
- * increments over the last five steps at the same stage (rr_loads_extrap, a quartic; the
- * quadratic over three left a constant 2.2e-7 N bias at two of RK4's four stages in the bench
- * sine, the quartic misses by 1e-10 to 1e-8 N). It needs nothing of the derivative but the slip
- * and camber angles, so the tyres (the four-lane kernel, sim_tyre_v4.h, taken into the
+ * increments over the last RR_LOADS_STEPS steps at the same stage (rr_loads_extrap; the quadratic
+ * over three that starts rr_solve_loads left a constant 2.2e-7 N bias at two of RK4's four stages
+ * in the bench sine, a quartic over five 1e-10 to 1e-8 N). It needs nothing of the derivative but
+ * the slip and camber angles, so the tyres (the four-lane kernel, sim_tyre_v4.h, taken into the
  * derivative's body) run beside the body's sines, springs and mass matrix, as in the free model,
  * where the loads are states.
  *
@@ -30,11 +30,11 @@
  * run), with the bound held to RR_LOADS_STALE of the tolerance; where that fails, new slopes at z~
  * (the chain rule in the four-lane kernel, eps 0; for the other tyre sets a forward difference
  * through rr_tyre_forces4, eps its truncation and rounding). Else, and where the prediction does
- * not apply (a run's first 5 p + 1 solves, the period unknown, DOPRI5, the paper load path, the
- * atan2 slip), rr_solve_loads as before. The results differ from rr_solve_loads' within the
- * tolerance (both meet it): the frozen and 3-DOF fingerprints changed with this path (issue 16);
- * against a Newton reference at 1e-14 the paper scenes lie within 3e-10 of a channel's range, as
- * the Newton path does. */
+ * not apply (a run's first RR_LOADS_STEPS p + 1 solves, the period unknown, DOPRI5, the paper load
+ * path, the atan2 slip), rr_solve_loads as before. The results differ from rr_solve_loads' within
+ * the tolerance (both meet it): the frozen and 3-DOF fingerprints changed with this path (issue
+ * 16); against a Newton reference at 1e-14 the paper scenes lie within 3e-10 of a channel's range,
+ * as the Newton path does. */
 #ifndef RR_SIM_LOADS_V4_H
 #define RR_SIM_LOADS_V4_H
 
@@ -112,7 +112,8 @@ static RR_V4_INLINE int rr_loads_fast(const rr_model *m, rr_model_cache *c, doub
                                       rr_wheel_loads *w) {
     rr_loads_warm *warm = &c->loads;
     double zpa[4]; /* the predicted loads */
-    if (!((warm->fast > 0 || rr_loads_fast_init(m, c)) && rr_loads_extrap(warm, 5, 2, 6, zpa)))
+    if (!((warm->fast > 0 || rr_loads_fast_init(m, c)) &&
+          rr_loads_extrap(warm, RR_LOADS_STEPS, 2, 6, zpa)))
         return 0;
     const int lean = warm->fast == 1;
     const v4d zp0 = v4load(zpa);

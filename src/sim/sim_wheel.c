@@ -237,7 +237,8 @@ int rr_loads_fast_init(const rr_model *m, rr_model_cache *c) {
         w->fast = -1;
         return 0;
     }
-    if (!(w->period > 0 && 5 * w->period < RR_LOADS_HIST && w->n > 5 * w->period))
+    if (!(w->period > 0 && RR_LOADS_STEPS * w->period < RR_LOADS_HIST &&
+          w->n > RR_LOADS_STEPS * w->period))
         return 0; /* not yet: the prediction needs the history */
     loads_curvature(m, c, w);
     return w->fast > 0;
