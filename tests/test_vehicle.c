@@ -755,8 +755,8 @@ static void test_load_solve_residual(void) {
  * (the same root, within the tolerance's reach); past the warm-up the prediction takes the solves
  * (one evaluation, no Newton iteration), most of them on earlier slopes. */
 static void test_load_solve_fast(void) {
-    /* the lean MF 6.1 set (the four-lane kernel, chain-rule slopes) and a full one
-     * (rr_tyre_forces4, forward-difference slopes) */
+    /* the lean MF 6.1 set (the four-lane kernel, chain-rule slopes) and a full one, which keeps
+     * the Newton iteration (its clamps leave no curvature bound: rr_loads_fast_init) */
     rr_tyre_params full;
     rr_diag d;
     RR_CHECK(rr_tir_load(rr_test_src("assets/tyres/Sedan_Pac02Tire.tir"), &full, &d) == RR_OK);
@@ -813,15 +813,15 @@ static void test_load_solve_fast(void) {
                 "tyre evaluations\n",
                 kind ? "3-DOF" : "9-DOF frozen", lean ? "lean MF 6.1" : "Sedan_Pac02Tire", n,
                 n_lift, worst, worst_cold, wm->linear, wm->slopes, wm->evals);
-        RR_CHECK(wm->fast == (lean ? 1 : 2));
+        RR_CHECK(wm->fast == (lean ? 1 : -1));
         RR_CHECK(worst < 1e-12);
         /* each within the tolerance of the root: |dx| <= 2 tol / (1 - |dG/dS dS/dx|), the
          * contraction at most 0.6 */
         RR_CHECK(worst_cold < 5e-12);
         RR_CHECK(n_lift > 100);
         /* at a lift-off and touch-down the clipped loads are not smooth: the Newton fallback */
-        RR_CHECK(wm->solves == N && wm->linear > N * 85 / 100);
-        RR_CHECK(wm->slopes < N / 4);
+        RR_CHECK(wm->solves == N && (lean ? wm->linear > N * 85 / 100 : wm->linear == 0));
+        RR_CHECK(lean ? wm->slopes < N / 4 : wm->slopes == 0);
     }
 }
 

@@ -40,13 +40,11 @@ typedef struct rr_loads_warm {
      * on the same band and every slip and camber angle, measured with kfy (-1: none), for
      * rr_loads_fast's slopes from an earlier linearisation point (sim_loads_v4.h). */
     double kfa[2], kfg[2];
-    /* rr_loads_fast in this run (set with the bounds): 0 not yet known, 1 through the four-lane
-     * kernel, 2 through rr_tyre_forces4 and forward differences (the other tyre sets), -1 not */
+    /* rr_loads_fast in this run (set with the bounds): 0 not yet known, 1 yes, -1 no */
     int fast;
     /* That point: loads, slip and camber angles, and the slopes dFy/dFz, dMz/dFz there (ref_ok 0:
      * none to reuse). */
     double ref_z[4], ref_al[2], ref_ga[2], ref_dfy[4], ref_dmz[4];
-    double ref_efd[4]; /* the bound of those slopes' own error (forward differences; else 0) */
     int ref_ok;
     long solves, evals, linear; /* solves, tyre evaluations, solves accepted after one step */
     long slopes;                /* rr_loads_fast: evaluations with dFy/dFz (new slopes) */
@@ -308,7 +306,12 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
                    const double sd[4], rr_loads_warm *warm, rr_wheel_loads *w);
 
 /* 1 if rr_loads_fast applies to the run, measuring the tyres' bounds (rr_loads_warm) once the
- * history for its prediction is in; 0 not (yet) (sim_wheel.c). */
+ * history for its prediction is in; 0 not (yet) (sim_wheel.c). Only the lean MF 6.1 sets of the
+ * four-lane kernel: the other sets clamp the load and angles (FZMIN, FZMAX, ALPMIN..CAMMAX) and
+ * Ey (<= 1), so dFy/dFz has steps and a grid's K grows under refinement instead of settling
+ * (Sedan_Pac02Tire.tir, cambers within 35 deg: 1.06, 0.25, 2.37 /N on 16x17x7, 64x65x9 and
+ * 128x129x17 grids; PacejkaBook_Defaults.tir 4.81e-4, 4.98e-4, 5.01e-4): no bound to hold the
+ * linearisation to, so they keep the Newton iteration, whose residuals are evaluated. */
 int rr_loads_fast_init(const rr_model *m, rr_model_cache *c);
 
 /* Copies the per-wheel steer, loads, forces, slip and camber into out and computes the LTR per

@@ -25,16 +25,15 @@
  * accepted where that is within both axles' tolerance, each wheel's two loads lie in the band
  * where K holds (or it is lifted at both: no force, exactly) and the solution is finite.
  * The slopes: those of the last point where they were taken (loads z^, angles alpha^, gamma^),
- * eps_i = K |z~_i - z^_i| + K_alpha |alpha - alpha^| + K_gamma |gamma - gamma^| + their own error
- * there (the mean value theorem; K_alpha, K_gamma bound the mixed derivatives, measured with K per
- * run), with the bound held to RR_LOADS_STALE of the tolerance; where that fails, new slopes at z~
- * (the chain rule in the four-lane kernel, eps 0; for the other tyre sets a forward difference
- * through rr_tyre_forces4, eps its truncation and rounding). Else, and where the prediction does
- * not apply (a run's first RR_LOADS_STEPS p + 1 solves, the period unknown, DOPRI5, the paper load
- * path, the atan2 slip), rr_solve_loads as before. The results differ from rr_solve_loads' within
- * the tolerance (both meet it): the frozen and 3-DOF fingerprints changed with this path (issue
- * 16); against a Newton reference at 1e-14 the paper scenes lie within 3e-10 of a channel's range,
- * as the Newton path does. */
+ * eps_i = K |z~_i - z^_i| + K_alpha |alpha - alpha^| + K_gamma |gamma - gamma^| (the mean value
+ * theorem; K_alpha, K_gamma bound the mixed derivatives, measured with K per run), with the bound
+ * held to RR_LOADS_STALE of the tolerance; where that fails, new slopes at z~ (the chain rule in
+ * the four-lane kernel, eps 0). Else, and where the prediction does not apply (a run's first
+ * RR_LOADS_STEPS p + 1 solves, the period unknown, DOPRI5, the paper load path, the atan2 slip,
+ * a tyre set off the four-lane path: rr_loads_fast_init), rr_solve_loads as before. The results
+ * differ from rr_solve_loads' within the tolerance (both meet it): the frozen and 3-DOF
+ * fingerprints changed with this path (issue 16); against a Newton reference at 1e-14 the paper
+ * scenes lie within 3e-10 of a channel's range, as the Newton path does. */
 #ifndef RR_SIM_LOADS_V4_H
 #define RR_SIM_LOADS_V4_H
 
@@ -115,7 +114,6 @@ static RR_V4_INLINE int rr_loads_fast(const rr_model *m, rr_model_cache *c, doub
     if (!((warm->fast > 0 || rr_loads_fast_init(m, c)) &&
           rr_loads_extrap(warm, RR_LOADS_STEPS, 2, 6, zpa)))
         return 0;
-    const int lean = warm->fast == 1;
     const v4d zp0 = v4load(zpa);
     const v4d zp = v4sel(zp0 > v4splat(0.0), zp0, v4splat(0.0)); /* a lifted wheel's: zeros */
     memcpy(zpa, &zp, sizeof zp);
@@ -131,59 +129,31 @@ static RR_V4_INLINE int rr_loads_fast(const rr_model *m, rr_model_cache *c, doub
     if (tried) {
         /* the slopes of the last linearisation point (its loads in the band), off by at most
          * eps_i = K |zp_i - z_i| + K_alpha |alpha - alpha_ref| + K_gamma |gamma - gamma_ref| (the
-         * mean value theorem; loads_lin checks zp in the band), plus their own error there */
-        if (lean) {
-            if (!axles_lean_body(&c->axles, al, ga, zpa, m->u0, NULL, 0, NULL, NULL, fy, mz))
-                return 0;
-        } else {
-            rr_tyre_forces4(m, c, alpha, gamma, zpa, fy, mz);
-        }
+         * mean value theorem; loads_lin checks zp in the band) */
+        if (!axles_lean_body(&c->axles, al, ga, zpa, m->u0, NULL, 0, NULL, NULL, fy, mz))
+            return 0;
         const v4d eps = v4sel(zp > v4splat(0.0),
                               v4load(warm->kfy4) * v4splat(2.0) * v4abs(zp - v4load(warm->ref_z)) +
                                   v4pair(warm->kfa[0] * fabs(al[0] - warm->ref_al[0]) +
                                              warm->kfg[0] * fabs(ga[0] - warm->ref_ga[0]),
                                          warm->kfa[1] * fabs(al[1] - warm->ref_al[1]) +
-                                             warm->kfg[1] * fabs(ga[1] - warm->ref_ga[1])) +
-                                  v4load(warm->ref_efd),
+                                             warm->kfg[1] * fabs(ga[1] - warm->ref_ga[1])),
                               v4splat(0.0)); /* a wheel lifted at both: no force, no slope */
         stale = loads_lin(&kc, warm, f0, cd, sd, zp, v4load(fy), amz ? v4load(mz) : v4splat(0.0),
                           v4load(warm->ref_dfy), v4load(warm->ref_dmz), eps, RR_LOADS_STALE, x, w);
     }
-    if (!stale) { /* new slopes at zp */
-        v4d efd = v4splat(0.0);
-        if (lean) { /* the chain rule: exact to first order */
-            if (!axles_lean_body(&c->axles, al, ga, zpa, m->u0, NULL, 1, dfy, dmz, fy, mz))
-                return 0;
-            if (!amz)
-                for (int i = 0; i < 4; i++)
-                    mz[i] = dmz[i] = 0.0;
-        } else {
-            /* a forward difference, step dz = 1e-6 max(z, 100 N): off by at most K dz / 2 (K >=
-             * |d2Fy/dFz2|) and the rounding of the two forces over dz (1e-14 of them, relative:
-             * above the few ulp of rr_tyre_forces4); none for a lifted wheel (no force) */
-            if (!tried)
-                rr_tyre_forces4(m, c, alpha, gamma, zpa, fy, mz);
-            double zq[4], fyq[4], mzq[4], e4[4];
+    if (!stale) { /* new slopes at zp, by the chain rule: the linearisation exact to first order */
+        if (!axles_lean_body(&c->axles, al, ga, zpa, m->u0, NULL, 1, dfy, dmz, fy, mz))
+            return 0;
+        if (!amz)
             for (int i = 0; i < 4; i++)
-                zq[i] = zpa[i] + 1e-6 * (zpa[i] > 100.0 ? zpa[i] : 100.0);
-            rr_tyre_forces4(m, c, alpha, gamma, zq, fyq, mzq);
-            warm->evals++;
-            for (int i = 0; i < 4; i++) {
-                const double dz = zq[i] - zpa[i];
-                const int ld = zpa[i] > 0.0;
-                dfy[i] = ld ? (fyq[i] - fy[i]) / dz : 0.0;
-                dmz[i] = ld ? (mzq[i] - mz[i]) / dz : 0.0;
-                e4[i] = ld ? warm->kfy4[i] * dz + 1e-14 * (fabs(fy[i]) + fabs(fyq[i])) / dz : 0.0;
-            }
-            efd = v4load(e4);
-        }
+                mz[i] = dmz[i] = 0.0;
         /* kept for reuse where each load lies in the band or the wheel is lifted, and the mixed
          * bounds exist */
         const v4l in =
             ((zp >= v4load(warm->kz_lo4)) & (zp <= v4load(warm->kz_hi4))) | (zp <= v4splat(0.0));
         warm->ref_ok = v4all(in) && warm->kfa[0] >= 0.0 && warm->kfa[1] >= 0.0 &&
                        warm->kfg[0] >= 0.0 && warm->kfg[1] >= 0.0;
-        memcpy(warm->ref_efd, &efd, sizeof efd);
         for (int i = 0; i < 4; i++) {
             warm->ref_z[i] = zpa[i];
             warm->ref_dfy[i] = dfy[i];
@@ -194,9 +164,9 @@ static RR_V4_INLINE int rr_loads_fast(const rr_model *m, rr_model_cache *c, doub
             warm->ref_ga[a] = ga[a];
         }
         warm->slopes++;
-        warm->evals += lean ? tried : 0; /* (the non-lean one counted its step above) */
+        warm->evals += tried;
         if (!loads_lin(&kc, warm, f0, cd, sd, zp, v4load(fy), v4load(mz), v4load(dfy), v4load(dmz),
-                       efd, 1.0, x, w))
+                       v4splat(0.0), 1.0, x, w))
             return 0;
     }
     rr_loads_push(warm, x, w->fz);

@@ -124,27 +124,13 @@ static int tyre_forces4_dfz(const rr_model *m, const rr_model_cache *c, const do
  * same tyre on both axles each call takes four loads (952 calls): 0.14 ms once per run (two
  * loads per call and pow in the loop: 0.31 ms, the same K). -1 where the tyre is not on the
  * chain-rule path. */
-/* dFy/dFz of the four wheels (alpha, gamma per axle): by the chain rule in the four-lane path,
- * else by a central difference of the forces (step 1e-4 of the load: its truncation error is
- * ~1e-8 of the slope, its rounding ~1e-12: far below what loads_curvature measures with it). */
+/* dFy/dFz of the four wheels (alpha, gamma per axle) by the chain rule in the four-lane path: 0
+ * off it. */
 static int curv_slopes(const rr_model *m, const rr_model_cache *c, const double al[2],
                        const double ga[2], const double z[4], double dfy[4]) {
-    if (c->axles.lean) {
-        rr_tyre_force f[4];
-        double dmz[4];
-        return rr_tyre_eval_axles_dfz(&c->axles, al, ga, z, m->u0, f, dfy, dmz);
-    }
-    const double a4[4] = {al[0], al[0], al[1], al[1]}, g4[4] = {ga[0], ga[0], ga[1], ga[1]};
-    double zp[4], zm[4], fp[4], fm[4], mz[4];
-    for (int i = 0; i < 4; i++) {
-        zp[i] = z[i] * (1.0 + 1e-4);
-        zm[i] = z[i] * (1.0 - 1e-4);
-    }
-    rr_tyre_forces4(m, c, a4, g4, zp, fp, mz);
-    rr_tyre_forces4(m, c, a4, g4, zm, fm, mz);
-    for (int i = 0; i < 4; i++)
-        dfy[i] = (fp[i] - fm[i]) / (zp[i] - zm[i]);
-    return 1;
+    rr_tyre_force f[4];
+    double dmz[4];
+    return rr_tyre_eval_axles_dfz(&c->axles, al, ga, z, m->u0, f, dfy, dmz);
 }
 
 static void loads_curvature(const rr_model *m, const rr_model_cache *c, rr_loads_warm *w) {
@@ -162,11 +148,8 @@ static void loads_curvature(const rr_model *m, const rr_model_cache *c, rr_loads
     /* the same tyre on both axles (the same lane constants and band): four loads per call, each
      * on the side it has otherwise (the same values lane by lane), half the calls */
     int same = w->kz_lo[0] == w->kz_lo[1];
-    for (int k = 0; k < RR_TYRE_AXLES_NK && same && c->axles.lean; k++)
+    for (int k = 0; k < RR_TYRE_AXLES_NK && same; k++)
         same = !memcmp(&c->axles.k[k][0], &c->axles.k[k][2], 2 * sizeof(double));
-    if (!c->axles.lean) /* the other sets: the same parameters */
-        same = same && (c->tyre[0].p == c->tyre[1].p ||
-                        !memcmp(c->tyre[0].p, c->tyre[1].p, sizeof *c->tyre[0].p));
     const int zstep = same ? 4 : 2;
     for (int ig = 0; ig < NG; ig++) {
         for (int ia = 0; ia < NA; ia++) {
@@ -226,14 +209,14 @@ static void loads_curvature(const rr_model *m, const rr_model_cache *c, rr_loads
     /* rr_loads_fast: both axles paired (the paper's slip formula), the couple, the bounds */
     const int ok = m->opts.load_path != RR_LOAD_PAPER && m->opts.slip == RR_SLIP_PAPER &&
                    w->kfy[0] > 0.0 && w->kfy[1] > 0.0;
-    w->fast = !ok ? -1 : c->axles.lean ? 1 : 2;
+    w->fast = ok && c->axles.lean ? 1 : -1;
 }
 
 int rr_loads_fast_init(const rr_model *m, rr_model_cache *c) {
     rr_loads_warm *w = &c->loads;
     if (w->fast != 0)
         return w->fast > 0;
-    if (m->opts.load_path == RR_LOAD_PAPER || m->opts.slip != RR_SLIP_PAPER) {
+    if (m->opts.load_path == RR_LOAD_PAPER || m->opts.slip != RR_SLIP_PAPER || !c->axles.lean) {
         w->fast = -1;
         return 0;
     }
