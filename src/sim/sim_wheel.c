@@ -114,16 +114,6 @@ static int tyre_forces4_dfz(const rr_model *m, const rr_model_cache *c, const do
     return 0;
 }
 
-/* The curvature bound of rr_solve_loads' one-step acceptance (the derivation is in
- * sim_internal.h): K_a = 2 max |d2Fy/dFz2| of axle a's tyre over a grid of loads (16, geometric,
- * 0.01-4 Fz0'), slip angles (17, -89.4..89.4 deg; past 90 deg tan repeats) and cambers (7,
- * -90..90 deg: every sin(gamma)), the second derivative a central difference of the chain-rule
- * dFy/dFz (step 1e-4 Fz). The factor 2 covers what lies between the grid points: the grid's
- * maximum for PacejkaBook_Defaults.tir is 3.82e-4 /N (at 2 Fz0', gamma -90 deg), a 64 x 65 x 9
- * grid's 3.92e-4 and a 128 x 129 x 17 grid's 3.95e-4 (at gamma = 0 at most 1.3e-4). With the
- * same tyre on both axles each call takes four loads (952 calls): 0.14 ms once per run (two
- * loads per call and pow in the loop: 0.31 ms, the same K). -1 where the tyre is not on the
- * chain-rule path. */
 /* dFy/dFz of the four wheels (alpha, gamma per axle) by the chain rule in the four-lane path: 0
  * off it. */
 static int curv_slopes(const rr_model *m, const rr_model_cache *c, const double al[2],
@@ -133,6 +123,21 @@ static int curv_slopes(const rr_model *m, const rr_model_cache *c, const double 
     return rr_tyre_eval_axles_dfz(&c->axles, al, ga, z, m->u0, f, dfy, dmz);
 }
 
+/* The curvature bound of rr_solve_loads' one-step acceptance (the derivation is in
+ * sim_internal.h): K_a = 2 max |d2Fy/dFz2| of axle a's tyre over a grid of loads (16, geometric,
+ * 0.01-4 Fz0'), slip angles (17, -89.4..89.4 deg; past 90 deg tan repeats) and cambers (7,
+ * -90..90 deg: every sin(gamma)), the second derivative a central difference of the chain-rule
+ * dFy/dFz (step 1e-4 Fz). The factor 2 covers what lies between the grid points: the grid's
+ * maximum for PacejkaBook_Defaults.tir is 3.82e-4 /N (at 2 Fz0', gamma -90 deg), a 64 x 65 x 9
+ * grid's 3.92e-4 and a 128 x 129 x 17 grid's 3.95e-4 (at gamma = 0 at most 1.3e-4). With the
+ * same tyre on both axles each call takes four loads (952 calls): 0.14 ms once per run (two
+ * loads per call and pow in the loop: 0.31 ms, the same K). -1 where the tyre is not on the
+ * chain-rule path. On the same grid the bounds of the mixed derivatives that rr_loads_fast needs
+ * (sim_loads_v4.h), K_alpha = 2 max |d2Fy/dFz dalpha| and K_gamma = 2 max |d2Fy/dFz dgamma|:
+ * central differences of the chain-rule dFy/dFz over +-1e-5 rad. The grid's maxima for
+ * PacejkaBook_Defaults.tir are 15.00 and 1.70 /rad (64 x 65 x 9: 15.03, 1.74; 128 x 129 x 17:
+ * 15.03, 1.78); four more evaluations per grid point, 0.39 ms per run in all. Also sets
+ * rr_loads_warm.fast. */
 static void loads_curvature(const rr_model *m, const rr_model_cache *c, rr_loads_warm *w) {
     enum { NZ = 16, NA = 17, NG = 7 };
     const double hm = 1e-5; /* the step of the mixed derivatives' central differences, rad */
