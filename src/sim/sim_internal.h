@@ -307,11 +307,13 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
 
 /* 1 if rr_loads_fast applies to the run, measuring the tyres' bounds (rr_loads_warm) once the
  * history for its prediction is in; 0 not (yet) (sim_wheel.c). Only the lean MF 6.1 sets of the
- * four-lane kernel: the other sets clamp the load and angles (FZMIN, FZMAX, ALPMIN..CAMMAX) and
- * Ey (<= 1), so dFy/dFz has steps and a grid's K grows under refinement instead of settling
- * (Sedan_Pac02Tire.tir, cambers within 35 deg: 1.06, 0.25, 2.37 /N on 16x17x7, 64x65x9 and
- * 128x129x17 grids; PacejkaBook_Defaults.tir 4.81e-4, 4.98e-4, 5.01e-4): no bound to hold the
- * linearisation to, so they keep the Newton iteration, whose residuals are evaluated. */
+ * four-lane kernel (no curvature Ey, no |gamma| terms): in the other sets Ey is clamped at 1 and
+ * changes with sgn(alpha_y) (4.E24; Sedan_Pac02Tire.tir's PEY3 = -10, PEY4 = -760 reach the clamp
+ * within the load band), so dFy/dFz has steps and twice a grid's largest |d2Fy/dFz2| grows under
+ * refinement instead of settling (Sedan_Pac02Tire.tir, cambers within 35 deg: 1.06, 0.25, 2.37 /N
+ * on 16x17x7, 64x65x9 and 128x129x17 grids; mf_185_80R14.tir 0.039, 0.068, 0.17;
+ * PacejkaBook_Defaults.tir 4.81e-4, 4.98e-4, 5.01e-4): no bound to hold the linearisation to, so
+ * they keep the Newton iteration, whose residuals are evaluated. */
 int rr_loads_fast_init(const rr_model *m, rr_model_cache *c);
 
 /* Copies the per-wheel steer, loads, forces, slip and camber into out and computes the LTR per
