@@ -299,6 +299,16 @@ static inline rr_loads_coef rr_loads_coeffs(const rr_model *m, const rr_model_ca
          {-k1 * c->lc_it2[1], (h_rc - k1) * c->lc_it2[1]}}};
     return k;
 }
+/* The couples of the load solve from the vehicle-axes forces: J_l = G_a = sum_b g[a][b] S_b,
+ * J_r = -G_a, S_b = fy_sv,l + fy_sv,r (rr_link_couple's G, linear in S, with the coefficients of
+ * rr_loads_coeffs). */
+static inline void rr_loads_couple(const double g[2][2], const double fy_sv[4], double J[4]) {
+    const double S0 = fy_sv[0] + fy_sv[1], S1 = fy_sv[2] + fy_sv[3];
+    J[0] = g[0][0] * S0 + g[0][1] * S1;
+    J[1] = -J[0];
+    J[2] = g[1][0] * S0 + g[1][1] * S1;
+    J[3] = -J[2];
+}
 /* warm: the start (rr_loads_warm; NULL or n = 0: cold), the converged couples pushed in front
  * (left as they came if the solve did not converge to finite values). */
 int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, const double f0[4],

@@ -43,11 +43,12 @@
 #include "sim_tyre_v4.h"
 
 #if defined(__GNUC__)
-/* The share of the tolerance the bound may take with slopes from an earlier point: at the whole
- * tolerance the frozen 9-DOF in the paper's sine at Ks x1.4 (11 cycles of a lightly damped roll
- * response) drifted from the Newton solves by 4.7e-9 of a channel's range at 22 s (the roll rate;
- * 1.4 % of the evaluations took new slopes), at 1/32 by 2.8e-10 (6.0 %), at 1/100 1.6e-10 (7.9 %,
- * the drift of the Newton path itself from before its linearisation point moved). */
+/* The share of the tolerance the bound may take with slopes from an earlier point. Measured with
+ * the five-step prediction: at the whole tolerance the frozen 9-DOF in the paper's sine at Ks x1.4
+ * (11 cycles of a lightly damped roll response) drifted from the Newton solves by 4.7e-9 of a
+ * channel's range at 22 s (the roll rate; 1.4 % of the evaluations took new slopes), at 1/32 by
+ * 2.8e-10 (6.0 %), at 1/100 by 1.6e-10 (7.9 %: the Newton path's own drift once its start moved).
+ * With seven steps and 1/32: 1.5e-10, new slopes for 1.0 %. */
 #define RR_LOADS_STALE (1.0 / 32.0)
 /* The linear couple equations above with the forces fy, mz at the predicted loads zp and the
  * slopes dfy, dmz (their error bound eps_i, 0 for the slopes at zp); 1 with *w and x set where the
@@ -88,11 +89,7 @@ static RR_V4_INLINE int loads_lin(const rr_loads_coef *kc, const rr_loads_warm *
     memcpy(w->mz, &mzo, sizeof mzo);
     memcpy(w->fy_sv, &fysv, sizeof fysv);
     memcpy(w->fx_sv, &fxsv, sizeof fxsv);
-    const double S0 = fysv[0] + fysv[1], S1 = fysv[2] + fysv[3];
-    w->J[0] = g[0][0] * S0 + g[0][1] * S1;
-    w->J[1] = -w->J[0];
-    w->J[2] = g[1][0] * S0 + g[1][1] * S1;
-    w->J[3] = -w->J[2];
+    rr_loads_couple(g, w->fy_sv, w->J);
     w->res[0] = x0 - w->J[0];
     w->res[1] = x1 - w->J[2];
     w->iters = 1;

@@ -245,17 +245,6 @@ static void warm_push(rr_loads_warm *warm, const double x[2], const double fz[4]
         rr_loads_push(warm, x, fz);
 }
 
-/* The couples of the load solve from the vehicle-axes forces: J_l = G_a = sum_b g[a][b] S_b,
- * J_r = -G_a, S_b = fy_sv,l + fy_sv,r (rr_link_couple's G, linear in S, with its coefficients
- * taken once per solve: g[a][b] = ([a = b] h - (h - R0) mu_a / mtot) / (2 t_a)). */
-static inline void solve_couple(const double g[2][2], const double fy_sv[4], double J[4]) {
-    const double S0 = fy_sv[0] + fy_sv[1], S1 = fy_sv[2] + fy_sv[3];
-    J[0] = g[0][0] * S0 + g[0][1] * S1;
-    J[1] = -J[0];
-    J[2] = g[1][0] * S0 + g[1][1] * S1;
-    J[3] = -J[2];
-}
-
 /* The one-step acceptance of rr_solve_loads (derivation in sim_internal.h): after a Newton step
  * dx to x with the chain-rule dFy/dFz of the evaluation before it (w holds that evaluation), the
  * loads at x and the forces linearised there, Fy + dFy/dFz dFz, leave a residual of at most
@@ -297,7 +286,7 @@ static int one_step(const rr_model *m, const rr_model_cache *c, const double g[2
         w->fy_sv[i] = w->fy[i] * cd[i];
         w->fx_sv[i] = -w->fy[i] * sd[i];
     }
-    solve_couple(g, w->fy_sv, w->J);
+    rr_loads_couple(g, w->fy_sv, w->J);
     w->res[0] = x[0] - w->J[0];
     w->res[1] = x[1] - w->J[2];
     w->converged = 1;
@@ -329,7 +318,7 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
         }
     }
     /* the iteration stops when both residuals are below RR_LOADS_RTOL of their axle's load;
-     * G's coefficients g[a][b] = dG_a/dS_b (solve_couple) */
+     * G's coefficients g[a][b] = dG_a/dS_b (rr_loads_couple) */
     const rr_loads_coef kc = rr_loads_coeffs(m, c, h_rc, f0);
     const double(*g)[2] = kc.g;
     const double *tol = kc.tol;
@@ -358,7 +347,7 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
             w->J[0] = w->J[1] = w->J[2] = w->J[3] = 0.0;
             break;
         }
-        solve_couple(g, w->fy_sv, w->J);
+        rr_loads_couple(g, w->fy_sv, w->J);
         const double R[2] = {x[0] - w->J[0], x[1] - w->J[2]};
         w->res[0] = R[0];
         w->res[1] = R[1];
