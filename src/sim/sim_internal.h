@@ -15,11 +15,11 @@
  * breaks (split steps, a countersteer's extra derivative) it is still a start near the root. Each
  * solve keeps six lanes: the couples (J_1, J_3) in [0..1], the four wheel loads in [2..5]. */
 #define RR_LOADS_HIST 32 /* a power of two */
-/* Steps of rr_loads_fast's prediction of the loads (rr_loads_extrap): the increments' polynomial
- * of degree 6 through the last seven steps. In the bench sine (frozen) 5, 6 and 7 steps left
- * 5.9 %, 2.4 % and 1.0 % of the solves to new slopes (the start misses the slopes' bound less
- * often), each within 3.5e-10 of a 1e-14 Newton reference in every scene. Needs 7 period <
- * RR_LOADS_HIST. */
+/* Steps of rr_loads_predict's prediction of the loads (loads_extrap4, as rr_loads_extrap): the
+ * increments' polynomial of degree 6 through the last seven steps. In the bench sine (frozen) 5, 6
+ * and 7 steps left 5.9 %, 2.4 % and 1.0 % of the solves to new slopes (the start misses the slopes'
+ * bound less often), each within 3.5e-10 of a 1e-14 Newton reference in every scene. Needs 7 period
+ * < RR_LOADS_HIST. */
 #define RR_LOADS_STEPS 7
 typedef struct rr_loads_warm {
     double last[6];             /* the newest solve */
@@ -38,16 +38,16 @@ typedef struct rr_loads_warm {
     double kfy4[4], kz_lo4[4], kz_hi4[4]; /* per wheel: kfy / 2, kz_lo, kz_hi of its axle */
     /* Bounds of the mixed derivatives |d2Fy/dFz dalpha| and |d2Fy/dFz dgamma| of each axle's tyre
      * on the same band and every slip and camber angle, measured with kfy (-1: none), for
-     * rr_loads_fast's slopes from an earlier linearisation point (sim_loads_v4.h). */
+     * rr_loads_accept's slopes from an earlier linearisation point (sim_loads_v4.h). */
     double kfa[2], kfg[2];
-    /* rr_loads_fast in this run (set with the bounds): 0 not yet known, 1 yes, -1 no */
+    /* rr_loads_accept in this run (set with the bounds): 0 not yet known, 1 yes, -1 no */
     int fast;
     /* That point: loads, slip and camber angles, and the slopes dFy/dFz, dMz/dFz there (ref_ok 0:
      * none to reuse). */
     double ref_z[4], ref_al[2], ref_ga[2], ref_dfy[4], ref_dmz[4];
     int ref_ok;
     long solves, evals, linear; /* solves, tyre evaluations, solves accepted after one step */
-    long slopes;                /* rr_loads_fast: evaluations with dFy/dFz (new slopes) */
+    long slopes;                /* rr_loads_accept: evaluations with dFy/dFz (new slopes) */
 } rr_loads_warm;
 
 /* The newest solve's lanes (n > 0). */
@@ -57,7 +57,7 @@ static inline const double *rr_loads_diff(const rr_loads_warm *w, int i) {
     return w->d[(w->head - i) & (RR_LOADS_HIST - 1)];
 }
 /* Pushes converged couples x and their wheel loads fz in front (no copying of the older ones).
- * Nullable: fz (zero loads: only a worse start for rr_loads_fast, which then falls back). */
+ * Nullable: fz (zero loads: only a worse start for rr_loads_accept, which then falls back). */
 static inline void rr_loads_push(rr_loads_warm *w, const double x[2], const double fz[4]) {
     const double v[6] = {
         x[0], x[1], fz ? fz[0] : 0.0, fz ? fz[1] : 0.0, fz ? fz[2] : 0.0, fz ? fz[3] : 0.0};
@@ -236,8 +236,8 @@ static inline void rr_link_couple(const rr_model *m, const rr_model_cache *c, do
  * O(h^3) in the step's scale: in the bench sine (frozen) 5e-8 N median, 1e-4 N at the 99th
  * percentile, against 2e-3 and 4e-2 N for the former newest + (x_k-2 - x_k-3), which remains the
  * start for other orders (and until 3 period + 1 solves are in). In a run the models take their
- * loads through rr_loads_fast first (sim_loads_v4.h: the tyres linearised at loads predicted the
- * same way over RR_LOADS_STEPS steps); this solve is its fallback.
+ * loads through rr_loads_predict and rr_loads_accept first (sim_loads_v4.h: the tyres linearised at
+ * loads predicted the same way over RR_LOADS_STEPS steps); this solve is its fallback.
  *
  * The one-step acceptance. After a Newton step dx from x0 with the chain-rule dFy/dFz of the
  * evaluation at x0, the load of wheel i changes by dz_i = -+dx_a (exactly), and the forces at x1
@@ -315,7 +315,7 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
                    const double alpha[4], const double gamma[4], const double cd[4],
                    const double sd[4], rr_loads_warm *warm, rr_wheel_loads *w);
 
-/* 1 if rr_loads_fast applies to the run, measuring the tyres' bounds (rr_loads_warm) once the
+/* 1 if rr_loads_accept applies to the run, measuring the tyres' bounds (rr_loads_warm) once the
  * history for its prediction is in; 0 not (yet) (sim_wheel.c). Only the lean MF 6.1 sets of the
  * four-lane kernel (no curvature Ey, no |gamma| terms): in the other sets Ey is clamped at 1 and
  * changes with sgn(alpha_y) (4.E24; Sedan_Pac02Tire.tir's PEY3 = -10, PEY4 = -760 reach the clamp

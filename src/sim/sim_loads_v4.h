@@ -10,7 +10,12 @@
  * in the bench sine, a quartic over five 1e-10 to 1e-8 N). It needs nothing of the derivative but
  * the slip and camber angles, so the tyres (the four-lane kernel, sim_tyre_v4.h, taken into the
  * derivative's body) run beside the body's sines, springs and mass matrix, as in the free model,
- * where the loads are states.
+ * where the loads are states. The path comes in two halves around that evaluation:
+ * rr_loads_predict (the loads) and rr_loads_accept (the solve below), with the kernel at the
+ * caller's call site, which in the 9-DOF body is the free model's own (sim_vehicle9.c): inside
+ * one function of this header with the solve around it the compiler kept fewer of the kernel's
+ * constants in registers (bench_sim frozen: 2540 instructions per derivative, 2480 split, the
+ * free model 2170; 3-DOF 2296 and 2228).
  *
  * With the forces linearised at the predicted loads z~_i, Fy_i(z) = Fy~_i + Fy'_i (z - z~_i), and
  * the loads z_i = f0_i -+ x_a (left -, right +), the couple equations x = G(S) are linear in x:
@@ -99,36 +104,59 @@ static RR_V4_INLINE int loads_lin(const rr_loads_coef *kc, const rr_loads_warm *
     return 1;
 }
 
-/* rr_solve_loads' result through the predicted linearisation above, or 0 with *w undefined and
- * c->loads unchanged but for its slopes (the caller then calls rr_solve_loads). alpha, gamma
- * paired per axle (warm->fast). */
-static RR_V4_INLINE int rr_loads_fast(const rr_model *m, rr_model_cache *c, double h_rc,
-                                      const double f0[4], const double alpha[4],
-                                      const double gamma[4], const double cd[4], const double sd[4],
-                                      rr_wheel_loads *w) {
-    rr_loads_warm *warm = &c->loads;
-    double zpa[4]; /* the predicted loads */
-    if (!((warm->fast > 0 || rr_loads_fast_init(m, c)) &&
-          rr_loads_extrap(warm, RR_LOADS_STEPS, 2, 6, zpa)))
+/* rr_loads_extrap over RR_LOADS_STEPS steps for the four loads (lanes 2..5), four lanes at once:
+ * the same sums in the same order, so the same bits. 1 with *out set, else 0. */
+static RR_V4_INLINE int loads_extrap4(const rr_loads_warm *w, v4d *out) {
+    const int p = w->period, steps = RR_LOADS_STEPS;
+    if (!(p > 0 && steps * p < RR_LOADS_HIST && w->n > steps * p))
         return 0;
-    const v4d zp0 = v4load(zpa);
-    const v4d zp = v4sel(zp0 > v4splat(0.0), zp0, v4splat(0.0)); /* a lifted wheel's: zeros */
-    memcpy(zpa, &zp, sizeof zp);
-    const double al[2] = {alpha[0], alpha[2]}, ga[2] = {gamma[0], gamma[2]};
-    const int amz = m->opts.aligning_moment;
+    /* (-1)^(j+1) binomial(7, j), the values rr_loads_extrap's recurrence gives */
+    static const double cj[RR_LOADS_STEPS] = {7.0, -21.0, 35.0, -35.0, 21.0, -7.0, 1.0};
+    _Static_assert(RR_LOADS_STEPS == 7, "loads_extrap4's coefficients are those of seven steps");
+    v4d acc = v4splat(0.0);
+    int at = w->head + 1;
+    for (int j = 0; j < steps; j++) {
+        at -= p;
+        acc += v4splat(cj[j]) * v4load(w->d[at & (RR_LOADS_HIST - 1)] + 2);
+    }
+    *out = acc + v4load(rr_loads_newest(w) + 2);
+    return 1;
+}
+
+/* The first half of the path: the loads predicted for this derivative (zp; a lifted wheel's
+ * 0), where the path applies (1), else 0 with nothing written. They need nothing of the
+ * derivative, so the caller evaluates the tyres at them (the four-lane kernel, sim_tyre_v4.h, at
+ * the one call site it shares with the free model) beside the body's sines, springs and mass
+ * matrix, and passes the forces to rr_loads_accept. */
+static RR_V4_INLINE int rr_loads_predict(const rr_model *m, rr_model_cache *c, double zp[4]) {
+    rr_loads_warm *warm = &c->loads;
+    v4d zp0;
+    if (!((warm->fast > 0 || rr_loads_fast_init(m, c)) && loads_extrap4(warm, &zp0)))
+        return 0;
+    const v4d z = v4sel(zp0 > v4splat(0.0), zp0, v4splat(0.0));
+    memcpy(zp, &z, sizeof z);
+    return 1;
+}
+
+/* The second half: rr_solve_loads' result through the predicted linearisation above, from the
+ * forces fy, mz (0 without the aligning moment) at the predicted loads zpa; or 0 with *w
+ * undefined and c->loads unchanged but for its slopes (the caller then calls rr_solve_loads).
+ * alpha, gamma paired per axle (warm->fast): al, ga per axle. */
+static RR_V4_INLINE int rr_loads_accept(const rr_model *m, rr_model_cache *c, double h_rc,
+                                        const double f0[4], const double al[2], const double ga[2],
+                                        const double cd[4], const double sd[4], const double zpa[4],
+                                        const double fy_p[4], const double mz_p[4],
+                                        rr_wheel_loads *w) {
+    rr_loads_warm *warm = &c->loads;
+    const v4d zp = v4load(zpa);
     const rr_loads_coef kc = rr_loads_coeffs(m, c, h_rc, f0);
-    double fy[4], mz[4], dfy[4], dmz[4], x[2];
-    /* a plain evaluation on the earlier slopes first, where each wheel is loaded or lifted at
-     * both points */
-    const int tried =
-        warm->ref_ok && !v4any((v4load(warm->ref_z) > v4splat(0.0)) ^ (zp > v4splat(0.0)));
+    double x[2];
+    warm->evals++;
+    /* first the slopes of the last linearisation point, where each wheel is loaded or lifted at
+     * both points: off by at most eps_i = K |zp_i - z_i| + K_alpha |alpha - alpha_ref| +
+     * K_gamma |gamma - gamma_ref| (the mean value theorem; loads_lin checks zp in the band) */
     int stale = 0;
-    if (tried) {
-        /* the slopes of the last linearisation point (its loads in the band), off by at most
-         * eps_i = K |zp_i - z_i| + K_alpha |alpha - alpha_ref| + K_gamma |gamma - gamma_ref| (the
-         * mean value theorem; loads_lin checks zp in the band) */
-        if (!axles_lean_body(&c->axles, al, ga, zpa, m->u0, NULL, 0, NULL, NULL, fy, mz))
-            return 0;
+    if (warm->ref_ok && !v4any((v4load(warm->ref_z) > v4splat(0.0)) ^ (zp > v4splat(0.0)))) {
         const v4d eps = v4sel(zp > v4splat(0.0),
                               v4load(warm->kfy4) * v4splat(2.0) * v4abs(zp - v4load(warm->ref_z)) +
                                   v4pair(warm->kfa[0] * fabs(al[0] - warm->ref_al[0]) +
@@ -136,15 +164,20 @@ static RR_V4_INLINE int rr_loads_fast(const rr_model *m, rr_model_cache *c, doub
                                          warm->kfa[1] * fabs(al[1] - warm->ref_al[1]) +
                                              warm->kfg[1] * fabs(ga[1] - warm->ref_ga[1])),
                               v4splat(0.0)); /* a wheel lifted at both: no force, no slope */
-        stale = loads_lin(&kc, warm, f0, cd, sd, zp, v4load(fy), amz ? v4load(mz) : v4splat(0.0),
+        stale = loads_lin(&kc, warm, f0, cd, sd, zp, v4load(fy_p), v4load(mz_p),
                           v4load(warm->ref_dfy), v4load(warm->ref_dmz), eps, RR_LOADS_STALE, x, w);
     }
     if (!stale) { /* new slopes at zp, by the chain rule: the linearisation exact to first order */
-        if (!axles_lean_body(&c->axles, al, ga, zpa, m->u0, NULL, 1, dfy, dmz, fy, mz))
+        rr_tyre_force tf[4];
+        double fy[4], mz[4], dfy[4], dmz[4];
+        if (!rr_tyre_eval_axles_dfz(&c->axles, al, ga, zpa, m->u0, tf, dfy, dmz))
             return 0;
-        if (!amz)
-            for (int i = 0; i < 4; i++)
-                mz[i] = dmz[i] = 0.0;
+        const int amz = m->opts.aligning_moment;
+        for (int i = 0; i < 4; i++) {
+            fy[i] = tf[i].fy;
+            mz[i] = amz ? tf[i].mz : 0.0;
+            dmz[i] = amz ? dmz[i] : 0.0;
+        }
         /* kept for reuse where each load lies in the band or the wheel is lifted, and the mixed
          * bounds exist */
         const v4l in =
@@ -161,38 +194,76 @@ static RR_V4_INLINE int rr_loads_fast(const rr_model *m, rr_model_cache *c, doub
             warm->ref_ga[a] = ga[a];
         }
         warm->slopes++;
-        warm->evals += tried;
+        warm->evals++;
         if (!loads_lin(&kc, warm, f0, cd, sd, zp, v4load(fy), v4load(mz), v4load(dfy), v4load(dmz),
                        v4splat(0.0), 1.0, x, w))
             return 0;
     }
     rr_loads_push(warm, x, w->fz);
     warm->solves++;
-    warm->evals++;
     warm->linear++;
     return 1;
 }
 #else
-static inline int rr_loads_fast(const rr_model *m, rr_model_cache *c, double h_rc,
-                                const double f0[4], const double alpha[4], const double gamma[4],
-                                const double cd[4], const double sd[4], rr_wheel_loads *w) {
-    (void)m, (void)c, (void)h_rc, (void)f0, (void)alpha, (void)gamma, (void)cd, (void)sd, (void)w;
+static inline int rr_loads_predict(const rr_model *m, rr_model_cache *c, double zp[4]) {
+    (void)m, (void)c, (void)zp;
+    return 0;
+}
+static inline int rr_loads_accept(const rr_model *m, rr_model_cache *c, double h_rc,
+                                  const double f0[4], const double al[2], const double ga[2],
+                                  const double cd[4], const double sd[4], const double zpa[4],
+                                  const double fy_p[4], const double mz_p[4], rr_wheel_loads *w) {
+    (void)m, (void)c, (void)h_rc, (void)f0, (void)al, (void)ga, (void)cd, (void)sd, (void)zpa;
+    (void)fy_p, (void)mz_p, (void)w;
     return 0;
 }
 #endif
 
-/* The tyre loads of the frozen 9-DOF and 3-DOF models: rr_loads_fast, else rr_solve_loads. */
+/* The tyre loads of the frozen 9-DOF and 3-DOF models: rr_loads_accept where lin (the loads
+ * predicted and the tyres evaluated at them), else rr_solve_loads. */
+/* rr_loads_predict with the tyres evaluated at the predicted loads (the four-lane kernel; mz 0
+ * without the aligning moment): 1, or 0 where the path does not apply. alpha, gamma paired per
+ * axle where it does (the paper's slip). */
 #if defined(__GNUC__)
 #define RR_LOADS_INLINE_ RR_V4_INLINE
 #else
 #define RR_LOADS_INLINE_ inline
 #endif
-static RR_LOADS_INLINE_ void rr_loads(const rr_model *m, rr_model_cache *c, double h_rc,
-                                      const double f0[4], const double alpha[4],
-                                      const double gamma[4], const double cd[4], const double sd[4],
-                                      rr_wheel_loads *w) {
-    if (!rr_loads_fast(m, c, h_rc, f0, alpha, gamma, cd, sd, w))
+static RR_LOADS_INLINE_ int rr_loads_predict_forces(const rr_model *m, rr_model_cache *c,
+                                                    const double alpha[4], const double gamma[4],
+                                                    double zp[4], double fy[4], double mz[4]) {
+    int lin = m->opts.slip == RR_SLIP_PAPER && rr_loads_predict(m, c, zp);
+#if defined(__GNUC__)
+    if (lin) {
+        const double al[2] = {alpha[0], alpha[2]}, ga[2] = {gamma[0], gamma[2]};
+        lin = axles_lean_body(&c->axles, al, ga, zp, m->u0, NULL, 0, NULL, NULL, fy, mz);
+        if (lin && !m->opts.aligning_moment)
+            mz[0] = mz[1] = mz[2] = mz[3] = 0.0;
+    }
+#else
+    (void)alpha, (void)gamma, (void)fy, (void)mz;
+#endif
+    return lin;
+}
+
+static RR_LOADS_INLINE_ void rr_loads_finish(const rr_model *m, rr_model_cache *c, double h_rc,
+                                             const double f0[4], const double alpha[4],
+                                             const double gamma[4], const double cd[4],
+                                             const double sd[4], int lin, const double zp[4],
+                                             const double fy[4], const double mz[4],
+                                             rr_wheel_loads *w) {
+    const double al[2] = {alpha[0], alpha[2]}, ga[2] = {gamma[0], gamma[2]};
+    if (!(lin && rr_loads_accept(m, c, h_rc, f0, al, ga, cd, sd, zp, fy, mz, w)))
         rr_solve_loads(m, c, h_rc, f0, alpha, gamma, cd, sd, &c->loads, w);
+}
+
+/* The whole path in one call (tests): rr_loads_predict_forces, then rr_loads_finish. */
+static inline void rr_loads(const rr_model *m, rr_model_cache *c, double h_rc, const double f0[4],
+                            const double alpha[4], const double gamma[4], const double cd[4],
+                            const double sd[4], rr_wheel_loads *w) {
+    double zp[4], fy[4], mz[4];
+    const int lin = rr_loads_predict_forces(m, c, alpha, gamma, zp, fy, mz);
+    rr_loads_finish(m, c, h_rc, f0, alpha, gamma, cd, sd, lin, zp, fy, mz, w);
 }
 
 #endif

@@ -74,8 +74,12 @@ RR_SIM_CLONES int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const d
         for (int i = 0; i < 4; i++)
             alpha[i] = rr_slip_angle(m, v, r, xi[i], yi[i], delta[i]);
     }
+    /* the loads predicted and the tyres evaluated there (rr_loads_predict; the four-lane
+     * kernel, sim_tyre_v4.h), before the loads' own terms */
+    double zp[4], fyp[4], mzp[4];
+    const int lin = rr_loads_predict_forces(m, mc, alpha, gam, zp, fyp, mzp);
     /* tyre loads: static + elastic roll moment per axle + link couple, which depends on Fy(Fz):
-     * solved by rr_loads (sim_loads_v4.h; rr_solve_loads, derivation in sim_internal.h) */
+     * solved by rr_loads_finish (sim_loads_v4.h; rr_solve_loads, derivation in sim_internal.h) */
     double f0[4];
     const double mroll = sp->k_roll * phi + sp->c_roll * p;
     double cd[4], sd[4]; /* the steer angles' cosines and sines */
@@ -91,7 +95,7 @@ RR_SIM_CLONES int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const d
         }
     }
     rr_wheel_loads wl;
-    rr_loads(m, mc, veh->hra, f0, alpha, gam, cd, sd, &wl);
+    rr_loads_finish(m, mc, veh->hra, f0, alpha, gam, cd, sd, lin, zp, fyp, mzp, &wl);
     const double *fz = wl.fz, *fy = wl.fy, *mz = wl.mz, *fy_sv = wl.fy_sv, *fx_sv = wl.fx_sv;
 
     double Q[3] = {0, 0, 0};

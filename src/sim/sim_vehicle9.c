@@ -257,40 +257,50 @@ static RR_ALWAYS_INLINE_ int derivs9_body(const rr_model *m, rr_model_cache *c,
             alpha[i] = rr_slip_angle(m, v, r, xi[i], yi[i], delta[i]);
     }
 
-    /* tyre loads and forces */
+    /* tyre loads and forces: the free model's loads are states; the frozen model's are
+     * predicted (rr_loads_predict), the tyres evaluated there at the same call site, and the
+     * loads then solved through that linearisation (rr_loads_finish; rr_solve_loads where it
+     * does not apply) */
     const double h_rc = veh->hra + zs;
     double fz[4], fy[4], mz[4], fy_sv[4], fx_sv[4], J[4], defl[4];
+    int lin = 0; /* frozen: fz holds the predicted loads and fy, mz the forces there */
     if (!frozen) {
         for (int i = 0; i < 4; i++) {
             defl[i] = c->fz0_kt[i] - zu_[i]; /* fz0 / kt - zu */
             fz[i] = defl[i] > 0 ? veh->kt * defl[i] : 0.0;
         }
+    } else {
+        lin = rr_loads_predict(m, c, fz);
+    }
 #if defined(__GNUC__)
-        /* both axles paired and lean: rr_tyre_eval_axles_fy_mz's four-lane kernel, taken into
-         * this body (sim_tyre_v4.h) */
-        const double al[2] = {alpha[0], alpha[2]}, ga[2] = {gam[0], gam[2]};
-        if (!__builtin_expect(paired & c->axles.lean, 1) ||
-            !axles_lean_body(&c->axles, al, ga, fz, m->u0, NULL, 0, NULL, NULL, fy, mz))
-            rr_tyre_forces4(m, c, alpha, gam, fz, fy, mz);
-        else if (!m->opts.aligning_moment)
-            mz[0] = mz[1] = mz[2] = mz[3] = 0.0;
+    /* both axles paired and lean: rr_tyre_eval_axles_fy_mz's four-lane kernel, taken into this
+     * body (sim_tyre_v4.h) */
+    const double al[2] = {alpha[0], alpha[2]}, ga[2] = {gam[0], gam[2]};
+    const int kern = (!frozen || lin) && __builtin_expect(paired & c->axles.lean, 1) &&
+                     axles_lean_body(&c->axles, al, ga, fz, m->u0, NULL, 0, NULL, NULL, fy, mz);
+    if (kern && !m->opts.aligning_moment)
+        mz[0] = mz[1] = mz[2] = mz[3] = 0.0;
+    if (!frozen && !kern)
+        rr_tyre_forces4(m, c, alpha, gam, fz, fy, mz);
+    lin = lin && kern;
 #else
+    if (!frozen)
         rr_tyre_forces4(m, c, alpha, gam, fz, fy, mz);
 #endif
+    if (!frozen) {
         for (int i = 0; i < 4; i++) {
             fy_sv[i] = fy[i] * cd[i >> 1];
             fx_sv[i] = -fy[i] * sd[i >> 1];
         }
         rr_link_couple(m, c, h_rc, fy_sv, J);
     } else {
-        /* reactions of eq. 20 with zu'' = 0 and the link couple, which depends on Fy(Fz): solved
-         * by rr_loads (sim_loads_v4.h; rr_solve_loads, derivation in sim_internal.h) */
+        /* reactions of eq. 20 with zu'' = 0 and the link couple, which depends on Fy(Fz) */
         double f0[4];
         const double cd4[4] = {cd[0], cd[0], cd[1], cd[1]}, sd4[4] = {sd[0], sd[0], sd[1], sd[1]};
         for (int i = 0; i < 4; i++)
             f0[i] = fs_body[i] + veh->mu[i] * g;
         rr_wheel_loads wl;
-        rr_loads(m, c, h_rc, f0, alpha, gam, cd4, sd4, &wl);
+        rr_loads_finish(m, c, h_rc, f0, alpha, gam, cd4, sd4, lin, fz, fy, mz, &wl);
         for (int i = 0; i < 4; i++) {
             fz[i] = wl.fz[i];
             fy[i] = wl.fy[i];

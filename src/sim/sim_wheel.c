@@ -132,7 +132,7 @@ static int curv_slopes(const rr_model *m, const rr_model_cache *c, const double 
  * grid's 3.92e-4 and a 128 x 129 x 17 grid's 3.95e-4 (at gamma = 0 at most 1.3e-4). With the
  * same tyre on both axles each call takes four loads (952 calls): 0.14 ms once per run (two
  * loads per call and pow in the loop: 0.31 ms, the same K). -1 where the tyre is not on the
- * chain-rule path. On the same grid the bounds of the mixed derivatives that rr_loads_fast needs
+ * chain-rule path. On the same grid the bounds of the mixed derivatives that rr_loads_accept needs
  * (sim_loads_v4.h), K_alpha = 2 max |d2Fy/dFz dalpha| and K_gamma = 2 max |d2Fy/dFz dgamma|:
  * central differences of the chain-rule dFy/dFz over +-1e-5 rad. The grid's maxima for
  * PacejkaBook_Defaults.tir are 15.00 and 1.70 /rad (64 x 65 x 9: 15.03, 1.74; 128 x 129 x 17:
@@ -211,7 +211,7 @@ static void loads_curvature(const rr_model *m, const rr_model_cache *c, rr_loads
         w->kz_lo4[i] = w->kz_lo[i >> 1];
         w->kz_hi4[i] = w->kz_hi[i >> 1];
     }
-    /* rr_loads_fast: both axles paired (the paper's slip formula), the couple, the bounds */
+    /* rr_loads_accept: both axles paired (the paper's slip formula), the couple, the bounds */
     const int ok = m->opts.load_path != RR_LOAD_PAPER && m->opts.slip == RR_SLIP_PAPER &&
                    w->kfy[0] > 0.0 && w->kfy[1] > 0.0;
     w->fast = ok && c->axles.lean ? 1 : -1;
