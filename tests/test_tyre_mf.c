@@ -384,6 +384,47 @@ static void test_fast_elementary(void) {
     RR_CHECK(rr_fast_sin(0.0) == 0.0 && rr_fast_cos(0.0) == 1.0);
 }
 
+/* rr_fast_sincos4 and rr_fast_sincos3_1 (the 3-DOF model's sines: roll, steer, heading) give
+ * rr_fast_sincos' bits lane by lane: small angles in the first lanes (and one past pi/4, the
+ * scalar fallback), a heading of any size in the fourth, across every reduction (none, n = +-1,
+ * reduce_pio2 near the pi/4 multiples, libm past 1e5), signed zeros and non-finite values. */
+static void test_fast_sincos_lanes(void) {
+    const double small[4] = {0.03, -0.2, 0.7853, 1e-9};
+    long n = 0, same = 0;
+    for (int k = 0; k < 4; k++) {
+        for (long i = -200000; i <= 200000; i++) {
+            double ys[3] = {1e-4 * (double)i + 1.7e-9,
+                            0.25 * RR_PI * (double)(i / 1000) + 1e-16 * (double)(i % 1000 - 500),
+                            3e-1 * (double)i};
+            for (int j = 0; j < 3; j++) {
+                const double y = ys[j], x0 = small[k], x1 = small[(k + 1) & 3] * 0.5,
+                             x2 = k == 3 ? 0.9 : -small[k];
+                double sn[4], cs[4], s4[4], c4[4], sr[4], cr[4];
+                rr_fast_sincos3_1(x0, x1, x2, y, sn, cs);
+                rr_fast_sincos4(x0, x1, x2, y, s4, c4);
+                rr_fast_sincos(x0, &sr[0], &cr[0]);
+                rr_fast_sincos(x1, &sr[1], &cr[1]);
+                rr_fast_sincos(x2, &sr[2], &cr[2]);
+                rr_fast_sincos(y, &sr[3], &cr[3]);
+                same += !memcmp(sn, sr, sizeof sn) && !memcmp(cs, cr, sizeof cs) &&
+                        !memcmp(s4, sr, sizeof s4) && !memcmp(c4, cr, sizeof c4);
+                n++;
+            }
+        }
+    }
+    const double odd[] = {0.0, -0.0, 1e300, -2e5, INFINITY, -INFINITY, NAN};
+    for (int j = 0; j < (int)(sizeof odd / sizeof odd[0]); j++) {
+        double sn[4], cs[4], sr, cr;
+        rr_fast_sincos3_1(0.1, 0.2, 0.3, odd[j], sn, cs);
+        rr_fast_sincos(odd[j], &sr, &cr);
+        same += (isnan(sr) ? isnan(sn[3]) && isnan(cs[3])
+                           : !memcmp(&sn[3], &sr, sizeof sr) && !memcmp(&cs[3], &cr, sizeof cr));
+        n++;
+    }
+    fprintf(stderr, "  %ld argument sets, %ld with rr_fast_sincos' bits in every lane\n", n, same);
+    RR_CHECK(same == n);
+}
+
 /* The fast path (rr_tyre_prepare: exact identities, skipped zero terms, fast atan/sin/cos)
  * against the reference path (fast = 0: every term as written, libm), for every shipped tyre
  * and for variants that take the general branches (PKY4 != 2, PKY5 != 0, Ey, Et != 0). */
@@ -685,6 +726,7 @@ int main(void) {
     RR_RUN(test_guards);
     RR_RUN(test_param_table);
     RR_RUN(test_fast_elementary);
+    RR_RUN(test_fast_sincos_lanes);
     RR_RUN(test_fast_vs_reference);
     RR_RUN(test_lean_axle);
     RR_RUN(test_axles);

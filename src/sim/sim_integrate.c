@@ -12,37 +12,59 @@
 #include "rollreplay/rr_sim.h"
 #include "sim_internal.h"
 
-int rr_rk4_step_k1(const rr_model *m, rr_model_cache *c, const rr_steer *sr, rr_state *st, double h,
-                   const double k1[RR_NSTATE], double *swa_end) {
+#if defined(__GNUC__)
+#define RR_RK4_INLINE_ inline __attribute__((always_inline))
+#else
+#define RR_RK4_INLINE_ inline
+#endif
+/* The step over the first n states (a constant in each instance below); y past n is the state
+ * itself, which the derivative may read but does not move. */
+static RR_RK4_INLINE_ int rk4_step_n(const rr_model *m, rr_model_cache *c, const rr_steer *sr,
+                                     rr_state *st, double h, const double k1[RR_NSTATE],
+                                     double *swa_end, const int n) {
     double k2[RR_NSTATE], k3[RR_NSTATE], k4[RR_NSTATE], y[RR_NSTATE];
     const double t = st->t;
     int rc;
+    for (int i = n; i < RR_NSTATE; i++)
+        y[i] = st->s[i];
     const double swa_mid = rr_steer_eval(sr, t + 0.5 * h); /* k2 and k3: the same time */
-    for (int i = 0; i < RR_NSTATE; i++)
+    for (int i = 0; i < n; i++)
         y[i] = st->s[i] + 0.5 * h * k1[i];
     if ((rc = rr_derivs_cached(m, c, y, swa_mid, k2, NULL)))
         return rc;
-    for (int i = 0; i < RR_NSTATE; i++)
+    for (int i = 0; i < n; i++)
         y[i] = st->s[i] + 0.5 * h * k2[i];
     if ((rc = rr_derivs_cached(m, c, y, swa_mid, k3, NULL)))
         return rc;
-    for (int i = 0; i < RR_NSTATE; i++)
+    for (int i = 0; i < n; i++)
         y[i] = st->s[i] + h * k3[i];
     const double swa_h = rr_steer_eval(sr, t + h);
     if ((rc = rr_derivs_cached(m, c, y, swa_h, k4, NULL)))
         return rc;
     double z = 0.0; /* stays 0 while every y[i] is finite (inf * 0 and NaN * 0 are NaN) */
-    for (int i = 0; i < RR_NSTATE; i++) {
+    for (int i = 0; i < n; i++) {
         y[i] = st->s[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         z += y[i] * 0.0;
     }
     if (z != 0.0)
         return RR_ENONFINITE;
-    memcpy(st->s, y, sizeof y);
+    memcpy(st->s, y, sizeof(double) * (size_t)n);
     st->t = t + h;
     if (swa_end)
         *swa_end = swa_h;
     return RR_OK;
+}
+
+int rr_rk4_step_k1(const rr_model *m, rr_model_cache *c, const rr_steer *sr, rr_state *st, double h,
+                   const double k1[RR_NSTATE], double *swa_end) {
+    switch (c->nstate) { /* rr_model_nstate's three prefixes, each with its loops unrolled */
+    case RR_S_THETA:
+        return rk4_step_n(m, c, sr, st, h, k1, swa_end, RR_S_THETA);
+    case RR_S_ZU:
+        return rk4_step_n(m, c, sr, st, h, k1, swa_end, RR_S_ZU);
+    default:
+        return rk4_step_n(m, c, sr, st, h, k1, swa_end, RR_NSTATE);
+    }
 }
 
 int rr_step_rk4(const rr_model *m, const rr_maneuver *man, rr_state *st, double h) {

@@ -106,9 +106,14 @@ typedef struct rr_model_cache {
     double mu_izz;             /* sum mu (x^2 + y^2) + Izz_u: their yaw inertia about the origin */
     double lc_it2[2], lc_mum[2]; /* rr_solve_loads: 1 / (2 t_a), (mu_a,l + mu_a,r) / mtot */
     double seg_el[2], seg_iu0;   /* 3-DOF: roll-stiffness share_a / (2 t_a), 1 / u0 */
-    rr_tyre_prep tyre[2];        /* prepared front and rear tyres (point into the model) */
-    rr_tyre_axles_prep axles;    /* both, for the four wheels at once (points to tyre[]) */
-    rr_segel_params segel;       /* the 3-DOF model's parameters (rr_segel_from_vehicle) */
+    /* The states the model moves, a prefix of the state vector (rr_model_nstate): past it the
+     * derivatives are 0 and the states stay as they are, so RK4 skips them (the same bits:
+     * s + h 0 = s; bench_sim: 433 instructions per step for 19 states, 303 for the frozen
+     * model's 11). The finiteness checks keep the whole vector (cheaper in fours). */
+    int nstate;
+    rr_tyre_prep tyre[2];     /* prepared front and rear tyres (point into the model) */
+    rr_tyre_axles_prep axles; /* both, for the four wheels at once (points to tyre[]) */
+    rr_segel_params segel;    /* the 3-DOF model's parameters (rr_segel_from_vehicle) */
     /* The one member the derivative writes (hence the non-const cache on the derivative's
      * path): the run's recent load solves, where the next one starts (rr_loads_warm). Zero
      * from rr_model_cache_init (a cold start), so a cache belongs to one run on one thread; the
@@ -358,8 +363,18 @@ static inline int rr_all_finite(const double *x, int n) {
 int rr_segel_derivs(const rr_model *m, rr_model_cache *c, const double s[RR_NSTATE], double swa,
                     double ds[RR_NSTATE], rr_outputs *out);
 
-/* RK4 step of size h from st, with k1 = f(t, s) already evaluated. All or nothing. swa_end, if
- * not NULL, receives the hand-wheel angle at the new st->t (the last stage's). */
+/* The prefix of the state vector that model m moves: all RR_NSTATE for the 9-DOF model, up to
+ * the unsprung masses (RR_S_ZU) with them frozen, and for the 3-DOF model up to the pitch
+ * (RR_S_THETA: path, yaw, lateral, heave (held 0) and roll). */
+static inline int rr_model_nstate(const rr_model *m) {
+    return m->opts.kind == RR_MODEL_3DOF ? RR_S_THETA
+           : m->opts.frozen_unsprung     ? RR_S_ZU
+                                         : RR_NSTATE;
+}
+
+/* RK4 step of size h from st, with k1 = f(t, s) already evaluated, over the model's moving states
+ * (c->nstate; the others keep their values). All or nothing. swa_end, if not NULL, receives the
+ * hand-wheel angle at the new st->t (the last stage's). */
 int rr_rk4_step_k1(const rr_model *m, rr_model_cache *c, const rr_steer *sr, rr_state *st, double h,
                    const double k1[RR_NSTATE], double *swa_end);
 
@@ -380,6 +395,10 @@ void rr_fast_sincos(double x, double *sn, double *cs);
 void rr_fast_sincos_n(int n, const double *x, double *sn, double *cs);
 /* rr_fast_sincos of x0..x3 in one call (the same values) */
 void rr_fast_sincos4(double x0, double x1, double x2, double x3, double sn[4], double cs[4]);
+/* rr_fast_sincos4 of three angles and rr_fast_sincos of a fourth of any size y (a heading) in one
+ * call (the same values): y reduced as rr_fast_sincos reduces it, its polynomials in the fourth
+ * lane of the three small angles' */
+void rr_fast_sincos3_1(double x0, double x1, double x2, double y, double sn[4], double cs[4]);
 double rr_fast_tan(double x);
 
 #endif

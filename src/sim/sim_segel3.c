@@ -32,13 +32,14 @@ RR_SIM_CLONES int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const d
     const double u0 = m->u0, g = RR_G, hs = sp->hs, ms = sp->ms, c = sp->c;
     const double v = s[RR_S_V], r = s[RR_S_R], phi = s[RR_S_PHI], p = s[RR_S_P];
     /* sines and cosines of roll, the front and rear steer angles and yaw, as the 9-DOF model
-     * takes them (rr_fast_sincos4, rr_fast_sincos: within a few ulp of libm, deterministic) */
+     * takes them (rr_fast_sincos3_1: rr_fast_sincos4's and rr_fast_sincos' values, within a few
+     * ulp of libm, deterministic) */
     double delta[4];
     delta[0] = delta[1] = swa / veh->steer_ratio;
     delta[2] = delta[3] = veh->c_delta_phi * phi;
-    double sn[4], cs[4], spsi, cpsi;
-    rr_fast_sincos4(phi, delta[0], delta[2], 0.0, sn, cs);
-    rr_fast_sincos(s[RR_S_PSI], &spsi, &cpsi);
+    double sn[4], cs[4];
+    rr_fast_sincos3_1(phi, delta[0], delta[2], s[RR_S_PSI], sn, cs);
+    const double spsi = sn[3], cpsi = cs[3];
     const double sf = sn[0], cf = cs[0];
 
     /* sprung CG relative to the origin: (c, -hs sin phi, hra + hs cos phi) */

@@ -277,6 +277,40 @@ void rr_fast_sincos4(double x0, double x1, double x2, double x3, double sn[4], d
     sincos_i(x2, &sn[2], &cs[2]);
     sincos_i(x3, &sn[3], &cs[3]);
 }
+void rr_fast_sincos3_1(double x0, double x1, double x2, double y, double sn[4], double cs[4]) {
+#if defined(__GNUC__)
+    /* y's reduction as sincos_i takes it: mode 0 none, 1 the n = +-1 path, 2 reduce_pio2 */
+    const double ay = fabs(y);
+    double r = y;
+    unsigned n = 0;
+    int mode = 0;
+    if (!(ay < RR_PIO4_)) {
+        mode = reduce_pio2_1(ay, &r) ? 1 : ay < 1e5 ? 2 : 3;
+        if (mode == 2)
+            n = reduce_pio2(y, &r);
+    }
+    /* the polynomials of r in the fourth lane (where |r| < pi/4, which rounding may miss) */
+    if (mode < 3 && sincos4_small_args(x0, x1, x2, r, sn, cs)) {
+        const double s = sn[3], c = cs[3];
+        if (mode == 1) { /* sincos_i's n = +-1 */
+            sn[3] = copysign(c, y);
+            cs[3] = -s;
+        } else if (mode == 2) {
+            sn[3] = (n & 1u) ? c : s;
+            cs[3] = (n & 1u) ? s : c;
+            if (n & 2u)
+                sn[3] = -sn[3];
+            if ((n + 1u) & 2u)
+                cs[3] = -cs[3];
+        }
+        return;
+    }
+#endif
+    sincos_i(x0, &sn[0], &cs[0]);
+    sincos_i(x1, &sn[1], &cs[1]);
+    sincos_i(x2, &sn[2], &cs[2]);
+    sincos_i(y, &sn[3], &cs[3]);
+}
 void rr_fast_sincos_n(int n, const double *x, double *sn, double *cs) {
     int i = 0;
 #if defined(__GNUC__)

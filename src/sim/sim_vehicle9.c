@@ -403,6 +403,12 @@ int rr_derivs_cached(const rr_model *m, rr_model_cache *c, const double s[RR_NST
         return rr_segel_derivs(m, c, s, swa, ds, out);
     return m->opts.frozen_unsprung ? derivs9_frozen(m, c, s, swa, ds, out)
                                    : derivs9_free(m, c, s, swa, ds, out);
+    if (m->opts.kind == RR_MODEL_3DOF)
+        return rr_all_finite(s, RR_S_THETA) && isfinite(swa)
+                   ? rr_segel_derivs(m, c, s, swa, ds, out)
+                   : RR_ENONFINITE;
+    return rr_all_finite(s, RR_S_ZU) && isfinite(swa) ? derivs9_frozen(m, c, s, swa, ds, out)
+                                                      : RR_ENONFINITE;
 }
 
 int rr_derivs(const rr_model *m, double t, const double s[RR_NSTATE], double swa,

@@ -48,6 +48,7 @@ void rr_model_cache_init(const rr_model *m, rr_model_cache *c) {
     c->seg_el[0] = c->segel.k_roll_front_share / (2.0 * veh->tf);
     c->seg_el[1] = (1.0 - c->segel.k_roll_front_share) / (2.0 * veh->tr);
     c->seg_iu0 = 1.0 / m->u0;
+    c->nstate = rr_model_nstate(m);
 }
 
 /* Solves the n x n SPD system A x = b in place (b becomes x) by Cholesky. Returns RR_OK, or
