@@ -55,13 +55,17 @@
  * 2.8e-10 (6.0 %), at 1/100 by 1.6e-10 (7.9 %: the Newton path's own drift once its start moved).
  * With seven steps and 1/32: 1.5e-10, new slopes for 1.0 %. */
 #define RR_LOADS_STALE (1.0 / 32.0)
+/* The solution of the linear path: the loads and the forces linearised there (lanes: wheels). */
+typedef struct rr_loads_v4 {
+    v4d fz, fy, mz;
+} rr_loads_v4;
 /* The linear couple equations above with the forces fy, mz at the predicted loads zp and the
- * slopes dfy, dmz (their error bound eps_i, 0 for the slopes at zp); 1 with *w and x set where the
+ * slopes dfy, dmz (their error bound eps_i, 0 for the slopes at zp); 1 with *o and x set where the
  * bound is within the share tf of the tolerance, else 0. Four lanes: the wheels. */
 static RR_V4_INLINE int loads_lin(const rr_loads_coef *kc, const rr_loads_warm *warm,
-                                  const double f0[4], const double cd[4], const double sd[4],
-                                  v4d zp, v4d fy, v4d mz, v4d dfy, v4d dmz, v4d eps, double tf,
-                                  double x[2], rr_wheel_loads *w) {
+                                  const double f0[4], const double cd[4], v4d zp, v4d fy, v4d mz,
+                                  v4d dfy, v4d dmz, v4d eps, double tf, double x[2],
+                                  rr_loads_v4 *o) {
     const v4d f0v = v4load(f0), cdv = v4load(cd);
     const v4d t = cdv * (fy + dfy * (f0v - zp)), u = cdv * dfy;
     const double A0 = t[0] + t[1], A1 = t[2] + t[3], sig0 = u[0] - u[1], sig1 = u[2] - u[3];
@@ -88,17 +92,9 @@ static RR_V4_INLINE int loads_lin(const rr_loads_coef *kc, const rr_loads_warm *
         !(fabs(g[0][0]) * e0 + fabs(g[0][1]) * e1 <= tf * kc->tol[0]) |
         !(fabs(g[1][1]) * e1 + fabs(g[1][0]) * e0 <= tf * kc->tol[1]) | !isfinite(x0 - x1))
         return 0;
-    const v4d fyo = fy + dfy * dz, mzo = mz + dmz * dz, fysv = fyo * cdv, fxsv = -fyo * v4load(sd);
-    memcpy(w->fz, &fz, sizeof fz);
-    memcpy(w->fy, &fyo, sizeof fyo);
-    memcpy(w->mz, &mzo, sizeof mzo);
-    memcpy(w->fy_sv, &fysv, sizeof fysv);
-    memcpy(w->fx_sv, &fxsv, sizeof fxsv);
-    rr_loads_couple(g, w->fy_sv, w->J);
-    w->res[0] = x0 - w->J[0];
-    w->res[1] = x1 - w->J[2];
-    w->iters = 1;
-    w->converged = 1;
+    o->fz = fz;
+    o->fy = fy + dfy * dz;
+    o->mz = mz + dmz * dz;
     x[0] = x0;
     x[1] = x1;
     return 1;
@@ -138,15 +134,16 @@ static RR_V4_INLINE int rr_loads_predict(const rr_model *m, rr_model_cache *c, d
     return 1;
 }
 
-/* The second half: rr_solve_loads' result through the predicted linearisation above, from the
- * forces fy, mz (0 without the aligning moment) at the predicted loads zpa; or 0 with *w
- * undefined and c->loads unchanged but for its slopes (the caller then calls rr_solve_loads).
+/* The second half: rr_solve_loads' loads and forces through the predicted linearisation above,
+ * from the forces fy, mz (0 without the aligning moment) at the predicted loads zpa: 1 with *o
+ * set; or 0 with *o undefined and c->loads unchanged but for its slopes (the caller then calls
+ * rr_solve_loads).
  * alpha, gamma paired per axle (warm->fast): al, ga per axle. */
 static RR_V4_INLINE int rr_loads_accept(const rr_model *m, rr_model_cache *c, double h_rc,
                                         const double f0[4], const double al[2], const double ga[2],
-                                        const double cd[4], const double sd[4], const double zpa[4],
+                                        const double cd[4], const double zpa[4],
                                         const double fy_p[4], const double mz_p[4],
-                                        rr_wheel_loads *w) {
+                                        rr_loads_v4 *o) {
     rr_loads_warm *warm = &c->loads;
     const v4d zp = v4load(zpa);
     const rr_loads_coef kc = rr_loads_coeffs(m, c, h_rc, f0);
@@ -164,8 +161,8 @@ static RR_V4_INLINE int rr_loads_accept(const rr_model *m, rr_model_cache *c, do
                                          warm->kfa[1] * fabs(al[1] - warm->ref_al[1]) +
                                              warm->kfg[1] * fabs(ga[1] - warm->ref_ga[1])),
                               v4splat(0.0)); /* a wheel lifted at both: no force, no slope */
-        stale = loads_lin(&kc, warm, f0, cd, sd, zp, v4load(fy_p), v4load(mz_p),
-                          v4load(warm->ref_dfy), v4load(warm->ref_dmz), eps, RR_LOADS_STALE, x, w);
+        stale = loads_lin(&kc, warm, f0, cd, zp, v4load(fy_p), v4load(mz_p), v4load(warm->ref_dfy),
+                          v4load(warm->ref_dmz), eps, RR_LOADS_STALE, x, o);
     }
     if (!stale) { /* new slopes at zp, by the chain rule: the linearisation exact to first order */
         rr_tyre_force tf[4];
@@ -195,11 +192,13 @@ static RR_V4_INLINE int rr_loads_accept(const rr_model *m, rr_model_cache *c, do
         }
         warm->slopes++;
         warm->evals++;
-        if (!loads_lin(&kc, warm, f0, cd, sd, zp, v4load(fy), v4load(mz), v4load(dfy), v4load(dmz),
-                       v4splat(0.0), 1.0, x, w))
+        if (!loads_lin(&kc, warm, f0, cd, zp, v4load(fy), v4load(mz), v4load(dfy), v4load(dmz),
+                       v4splat(0.0), 1.0, x, o))
             return 0;
     }
-    rr_loads_push(warm, x, w->fz);
+    double fz[4];
+    memcpy(fz, &o->fz, sizeof fz);
+    rr_loads_push(warm, x, fz);
     warm->solves++;
     warm->linear++;
     return 1;
@@ -209,18 +208,8 @@ static inline int rr_loads_predict(const rr_model *m, rr_model_cache *c, double 
     (void)m, (void)c, (void)zp;
     return 0;
 }
-static inline int rr_loads_accept(const rr_model *m, rr_model_cache *c, double h_rc,
-                                  const double f0[4], const double al[2], const double ga[2],
-                                  const double cd[4], const double sd[4], const double zpa[4],
-                                  const double fy_p[4], const double mz_p[4], rr_wheel_loads *w) {
-    (void)m, (void)c, (void)h_rc, (void)f0, (void)al, (void)ga, (void)cd, (void)sd, (void)zpa;
-    (void)fy_p, (void)mz_p, (void)w;
-    return 0;
-}
 #endif
 
-/* The tyre loads of the frozen 9-DOF and 3-DOF models: rr_loads_accept where lin (the loads
- * predicted and the tyres evaluated at them), else rr_solve_loads. */
 /* rr_loads_predict with the tyres evaluated at the predicted loads (the four-lane kernel; mz 0
  * without the aligning moment): 1, or 0 where the path does not apply. alpha, gamma paired per
  * axle where it does (the paper's slip). */
@@ -246,24 +235,61 @@ static RR_LOADS_INLINE_ int rr_loads_predict_forces(const rr_model *m, rr_model_
     return lin;
 }
 
+/* The tyre loads of the frozen 9-DOF and 3-DOF models and the forces there: rr_loads_accept where
+ * lin (the loads predicted and the tyres evaluated at them: zp, fy_p, mz_p), else rr_solve_loads
+ * (rr_solve_loads_forces). fz, fy, mz may be zp, fy_p, mz_p (in place). */
 static RR_LOADS_INLINE_ void rr_loads_finish(const rr_model *m, rr_model_cache *c, double h_rc,
                                              const double f0[4], const double alpha[4],
                                              const double gamma[4], const double cd[4],
                                              const double sd[4], int lin, const double zp[4],
-                                             const double fy[4], const double mz[4],
-                                             rr_wheel_loads *w) {
+                                             const double fy_p[4], const double mz_p[4],
+                                             double fz[4], double fy[4], double mz[4]) {
+#if defined(__GNUC__)
     const double al[2] = {alpha[0], alpha[2]}, ga[2] = {gamma[0], gamma[2]};
-    if (!(lin && rr_loads_accept(m, c, h_rc, f0, al, ga, cd, sd, zp, fy, mz, w)))
-        rr_solve_loads(m, c, h_rc, f0, alpha, gamma, cd, sd, &c->loads, w);
+    rr_loads_v4 o;
+    if (lin && rr_loads_accept(m, c, h_rc, f0, al, ga, cd, zp, fy_p, mz_p, &o)) {
+        memcpy(fz, &o.fz, sizeof o.fz);
+        memcpy(fy, &o.fy, sizeof o.fy);
+        memcpy(mz, &o.mz, sizeof o.mz);
+        return;
+    }
+#else
+    (void)lin, (void)zp, (void)fy_p, (void)mz_p;
+#endif
+    rr_solve_loads_forces(m, c, h_rc, f0, alpha, gamma, cd, sd, fz, fy, mz);
 }
 
-/* The whole path in one call (tests): rr_loads_predict_forces, then rr_loads_finish. */
+/* The whole path in one call with rr_solve_loads' result (tests): rr_loads_predict_forces, then
+ * rr_loads_accept (w completed from its loads and forces: J = G(S) of them, one evaluation) or
+ * rr_solve_loads. */
 static inline void rr_loads(const rr_model *m, rr_model_cache *c, double h_rc, const double f0[4],
                             const double alpha[4], const double gamma[4], const double cd[4],
                             const double sd[4], rr_wheel_loads *w) {
     double zp[4], fy[4], mz[4];
     const int lin = rr_loads_predict_forces(m, c, alpha, gamma, zp, fy, mz);
-    rr_loads_finish(m, c, h_rc, f0, alpha, gamma, cd, sd, lin, zp, fy, mz, w);
+#if defined(__GNUC__)
+    const double al[2] = {alpha[0], alpha[2]}, ga[2] = {gamma[0], gamma[2]};
+    rr_loads_v4 o;
+    if (lin && rr_loads_accept(m, c, h_rc, f0, al, ga, cd, zp, fy, mz, &o)) {
+        memcpy(w->fz, &o.fz, sizeof o.fz);
+        memcpy(w->fy, &o.fy, sizeof o.fy);
+        memcpy(w->mz, &o.mz, sizeof o.mz);
+        for (int i = 0; i < 4; i++) {
+            w->fy_sv[i] = w->fy[i] * cd[i];
+            w->fx_sv[i] = -w->fy[i] * sd[i];
+        }
+        const rr_loads_coef kc = rr_loads_coeffs(m, c, h_rc, f0);
+        rr_loads_couple(kc.g, w->fy_sv, w->J);
+        w->res[0] = rr_loads_newest(&c->loads)[0] - w->J[0];
+        w->res[1] = rr_loads_newest(&c->loads)[1] - w->J[2];
+        w->iters = 1;
+        w->converged = 1;
+        return;
+    }
+#else
+    (void)lin;
+#endif
+    rr_solve_loads(m, c, h_rc, f0, alpha, gamma, cd, sd, &c->loads, w);
 }
 
 #endif

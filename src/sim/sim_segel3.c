@@ -95,9 +95,12 @@ RR_SIM_CLONES int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const d
             f0[i] = mc->fz0[i] + (k == 0 ? -d_el : d_el); /* rr_static_loads + elastic part */
         }
     }
-    rr_wheel_loads wl;
-    rr_loads_finish(m, mc, veh->hra, f0, alpha, gam, cd, sd, lin, zp, fyp, mzp, &wl);
-    const double *fz = wl.fz, *fy = wl.fy, *mz = wl.mz, *fy_sv = wl.fy_sv, *fx_sv = wl.fx_sv;
+    double fz[4], fy[4], mz[4], fy_sv[4], fx_sv[4];
+    rr_loads_finish(m, mc, veh->hra, f0, alpha, gam, cd, sd, lin, zp, fyp, mzp, fz, fy, mz);
+    for (int i = 0; i < 4; i++) { /* as rr_solve_loads takes them */
+        fy_sv[i] = fy[i] * cd[i];
+        fx_sv[i] = -fy[i] * sd[i];
+    }
 
     double Q[3] = {0, 0, 0};
     Q[1] = ms * g * hs * sf - mroll;

@@ -287,29 +287,21 @@ static RR_ALWAYS_INLINE_ int derivs9_body(const rr_model *m, rr_model_cache *c,
     if (!frozen)
         rr_tyre_forces4(m, c, alpha, gam, fz, fy, mz);
 #endif
-    if (!frozen) {
-        for (int i = 0; i < 4; i++) {
-            fy_sv[i] = fy[i] * cd[i >> 1];
-            fx_sv[i] = -fy[i] * sd[i >> 1];
-        }
-        rr_link_couple(m, c, h_rc, fy_sv, J);
-    } else {
-        /* reactions of eq. 20 with zu'' = 0 and the link couple, which depends on Fy(Fz) */
+    if (frozen) {
+        /* reactions of eq. 20 with zu'' = 0 and the link couple, which depends on Fy(Fz); fz, fy,
+         * mz become the solution's */
         double f0[4];
         const double cd4[4] = {cd[0], cd[0], cd[1], cd[1]}, sd4[4] = {sd[0], sd[0], sd[1], sd[1]};
         for (int i = 0; i < 4; i++)
             f0[i] = fs_body[i] + veh->mu[i] * g;
-        rr_wheel_loads wl;
-        rr_loads_finish(m, c, h_rc, f0, alpha, gam, cd4, sd4, lin, fz, fy, mz, &wl);
-        for (int i = 0; i < 4; i++) {
-            fz[i] = wl.fz[i];
-            fy[i] = wl.fy[i];
-            mz[i] = wl.mz[i];
-            fy_sv[i] = wl.fy_sv[i];
-            fx_sv[i] = wl.fx_sv[i];
-            J[i] = wl.J[i];
-        }
+        rr_loads_finish(m, c, h_rc, f0, alpha, gam, cd4, sd4, lin, fz, fy, mz, fz, fy, mz);
     }
+    for (int i = 0; i < 4; i++) {
+        fy_sv[i] = fy[i] * cd[i >> 1];
+        fx_sv[i] = -fy[i] * sd[i >> 1];
+    }
+    if (!frozen) /* the frozen model's couple is in its loads; no unsprung equation takes it */
+        rr_link_couple(m, c, h_rc, fy_sv, J);
 
     /* generalised forces (v, w, p, q, r) and the right-hand side */
     double f[5];
