@@ -4,11 +4,13 @@
  * fingerprint of the trajectory (FNV-1a over every recorded channel's bits): a speed change that
  * leaves the results alone leaves the fingerprint alone (for one libm: the body slip angle
  * output comes from it; the hand-wheel sine is rr_fast_sin, libm-independent).
- * usage: bench_sim [runs] [tyre.tir] [free|frozen|3dof]   (run from the source root or set
- * RR_SOURCE_DIR). The model variant (default free: the 9-DOF with moving unsprung masses) is the
- * one the speed is measured on; frozen and 3dof solve their tyre loads by Newton's method
- * (rr_solve_loads) and print the same lines, to compare the cost per step, and one on the solves:
- * tyre evaluations, and how many solves ended after one Newton step without a second. */
+ * usage: bench_sim [runs] [tyre.tir] [free|frozen|3dof|models]   (run from the source root or
+ * set RR_SOURCE_DIR). The model variant (default free: the 9-DOF with moving unsprung masses) is
+ * the one the speed is measured on; frozen and 3dof solve their tyre loads (sim_loads_v4.h,
+ * rr_solve_loads) and print the same lines, to compare the cost per step, and two on the solves:
+ * tyre evaluations, and how many solves took the linear path and new slopes. models runs the
+ * three in turn, runs rounds in one process, and prints each one's best time per step with its
+ * ratio to the free model's. */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -42,6 +44,94 @@ static double thread_cpu_s(void) {
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* The bench's model: the default vehicle on tyre (both axles), in variant v (free, frozen, 3dof).
+ */
+static int make_model(rr_model *m, const char *tyre, const char *v) {
+    memset(m, 0, sizeof *m);
+    rr_vehicle_default(&m->veh);
+    rr_diag d;
+    if (rr_tir_load(tyre, &m->veh.tyre[0], &d) != RR_OK) {
+        char buf[1024];
+        rr_diag_format(&d, buf, sizeof buf);
+        fprintf(stderr, "bench_sim: %s\n", buf);
+        return 2;
+    }
+    m->veh.tyre[1] = m->veh.tyre[0];
+    m->veh.tyre_radius = m->veh.tyre[0].UNLOADED_RADIUS;
+    rr_model_opts_default(&m->opts);
+    m->opts.frozen_unsprung = !strcmp(v, "frozen");
+    if (!strcmp(v, "3dof"))
+        m->opts.kind = RR_MODEL_3DOF;
+    m->u0 = 75.0 / 3.6;
+    return 0;
+}
+
+/* One run of the paper's sine: wall and thread CPU seconds, 0 or 2. */
+static int one_run(const rr_model *m, rr_traj *tr, rr_run_result *res, double *el, double *cpu) {
+    rr_sim_opts o;
+    rr_sim_opts_default(&o);
+    o.duration = 25.0;
+    o.dt = 1e-3;
+    o.output_dt = 0.01;
+    rr_maneuver man;
+    rr_maneuver_default(&man, RR_MAN_SINE);
+    man.frequency_hz = 0.46;
+    man.cycles = 11;
+    tr->nrows = 0;
+    double c0 = thread_cpu_s(), t0 = rr_clock_s();
+    rr_diag rd;
+    int st = rr_simulate(m, &man, &o, tr, res, NULL, NULL, &rd);
+    *el = rr_clock_s() - t0;
+    *cpu = thread_cpu_s() - c0;
+    if (st != RR_OK) {
+        fprintf(stderr, "bench_sim: run failed: %s\n", rd.msg);
+        return 2;
+    }
+    return 0;
+}
+
+/* "models": the three variants in turn, runs rounds, each one's best thread CPU time per step
+ * and the ratios to the free model's, all from this one process (the machine's load moves
+ * between processes more than within a round). */
+static int bench_models(int runs, const char *tyre) {
+    static const char *const vs[3] = {"free", "frozen", "3dof"};
+    rr_model m[3];
+    for (int k = 0; k < 3; k++)
+        if (make_model(&m[k], tyre, vs[k]))
+            return 2;
+    rr_traj tr;
+    if (rr_traj_init(&tr, 2600) != RR_OK)
+        return 2;
+    rr_run_result *res = calloc(1, sizeof *res);
+    double best[3] = {INFINITY, INFINITY, INFINITY};
+    long steps[3] = {0, 0, 0};
+    uint64_t fp[3] = {0, 0, 0};
+    for (int r = 0; r < runs; r++)
+        for (int k = 0; k < 3; k++) {
+            double el, cpu;
+            if (!res || one_run(&m[k], &tr, res, &el, &cpu)) {
+                free(res);
+                rr_traj_free(&tr);
+                return 2;
+            }
+            best[k] = fmin(best[k], cpu);
+            steps[k] = res->n_steps;
+            fp[k] = traj_fingerprint(&tr);
+        }
+    printf("bench_sim models: free, frozen and 3-DOF in turn, %d rounds, MF (%s), RK4 1 ms, the "
+           "25 s sine\n",
+           runs, strrchr(tyre, '/') ? strrchr(tyre, '/') + 1 : tyre);
+    for (int k = 0; k < 3; k++)
+        printf("  %-6s %5.0f ns per step on the thread's CPU time (best), %.2fx the free model's, "
+               "%.0fx real time; fingerprint %016llx\n",
+               vs[k], 1e9 * best[k] / (double)steps[k],
+               (best[k] / (double)steps[k]) / (best[0] / (double)steps[0]), 25.0 / best[k],
+               (unsigned long long)fp[k]);
+    free(res);
+    rr_traj_free(&tr);
+    return 0;
+}
+
 int main(int argc, char **argv) {
     int runs = argc > 1 ? atoi(argv[1]) : 10;
     char path[1024];
@@ -53,52 +143,32 @@ int main(int argc, char **argv) {
     snprintf(path, sizeof path, "%s/assets/tyres/PacejkaBook_Defaults.tir", root ? root : ".");
     const char *tyre = argc > 2 && strcmp(argv[2], "-") ? argv[2] : path;
     const char *variant = argc > 3 ? argv[3] : "free";
+    if (runs < 1) {
+        fprintf(stderr, "bench_sim: runs: expected a count >= 1, got '%s'\n", argv[1]);
+        return 2;
+    }
+    if (!strcmp(variant, "models"))
+        return bench_models(runs, tyre);
     if (strcmp(variant, "free") && strcmp(variant, "frozen") && strcmp(variant, "3dof")) {
-        fprintf(stderr, "bench_sim: model variant: expected free, frozen or 3dof, got '%s'\n",
+        fprintf(stderr,
+                "bench_sim: model variant: expected free, frozen, 3dof or models, got '%s'\n",
                 variant);
         return 2;
     }
     rr_model m;
-    memset(&m, 0, sizeof m);
-    rr_vehicle_default(&m.veh);
-    rr_diag d;
-    if (rr_tir_load(tyre, &m.veh.tyre[0], &d) != RR_OK) {
-        char buf[1024];
-        rr_diag_format(&d, buf, sizeof buf);
-        fprintf(stderr, "bench_sim: %s\n", buf);
+    if (make_model(&m, tyre, variant))
         return 2;
-    }
-    m.veh.tyre[1] = m.veh.tyre[0];
-    m.veh.tyre_radius = m.veh.tyre[0].UNLOADED_RADIUS;
-    rr_model_opts_default(&m.opts);
-    m.opts.frozen_unsprung = !strcmp(variant, "frozen");
-    if (!strcmp(variant, "3dof"))
-        m.opts.kind = RR_MODEL_3DOF;
-    m.u0 = 75.0 / 3.6;
-    rr_sim_opts o;
-    rr_sim_opts_default(&o);
-    o.duration = 25.0;
-    o.dt = 1e-3;
-    o.output_dt = 0.01;
     rr_traj tr;
     if (rr_traj_init(&tr, 2600) != RR_OK)
         return 2;
     rr_run_result *res = calloc(1, sizeof *res);
+    if (!res)
+        return 2;
     double best = INFINITY, total = 0, best_cpu = INFINITY;
     for (int k = 0; k < runs; k++) {
-        rr_maneuver man;
-        rr_maneuver_default(&man, RR_MAN_SINE);
-        man.frequency_hz = 0.46;
-        man.cycles = 11;
-        tr.nrows = 0;
-        double c0 = thread_cpu_s(), t0 = rr_clock_s();
-        rr_diag rd;
-        int st = rr_simulate(&m, &man, &o, &tr, res, NULL, NULL, &rd);
-        double el = rr_clock_s() - t0, cpu = thread_cpu_s() - c0;
-        if (st != RR_OK) {
-            fprintf(stderr, "bench_sim: run failed: %s\n", rd.msg);
+        double el, cpu;
+        if (one_run(&m, &tr, res, &el, &cpu))
             return 2;
-        }
         best = fmin(best, el);
         best_cpu = fmin(best_cpu, cpu);
         total += el;

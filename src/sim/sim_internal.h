@@ -46,6 +46,11 @@ typedef struct rr_loads_warm {
      * none to reuse). */
     double ref_z[4], ref_al[2], ref_ga[2], ref_dfy[4], ref_dmz[4];
     int ref_ok;
+    /* The prediction for the next solve (loads_extrap4), taken by rr_loads_accept right after
+     * its push, while the rest of the derivative runs, so that the next derivative's tyres need
+     * not wait for it; valid while next_ok (any other push clears it). */
+    double next[4];
+    int next_ok;
     long solves, evals, linear; /* solves, tyre evaluations, solves accepted after one step */
     long slopes;                /* rr_loads_accept: evaluations with dFy/dFz (new slopes) */
 } rr_loads_warm;
@@ -68,6 +73,7 @@ static inline void rr_loads_push(rr_loads_warm *w, const double x[2], const doub
         w->last[k] = v[k];
     }
     w->n += w->n < RR_LOADS_HIST;
+    w->next_ok = 0;
 }
 /* The start from the last `steps` steps at the same stage (rr_solve_loads' derivation below) of
  * the lanes [lo, hi): the newest plus the increment from the solve before, extrapolated by a

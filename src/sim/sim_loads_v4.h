@@ -119,6 +119,24 @@ static RR_V4_INLINE int loads_extrap4(const rr_loads_warm *w, v4d *out) {
     return 1;
 }
 
+/* rr_loads_push of the couples x0, x1 and the loads fz where a solve is in (n > 0: the same
+ * differences), two lanes and four, then the next solve's prediction (rr_loads_warm.next). */
+static RR_V4_INLINE void loads_push4(rr_loads_warm *w, double x0, double x1, v4d fz) {
+    w->head = (w->head + 1) & (RR_LOADS_HIST - 1);
+    double *e = w->d[w->head];
+    const v4d d = fz - v4load(w->last + 2);
+    e[0] = x0 - w->last[0];
+    e[1] = x1 - w->last[1];
+    memcpy(e + 2, &d, sizeof d);
+    w->last[0] = x0;
+    w->last[1] = x1;
+    memcpy(w->last + 2, &fz, sizeof fz);
+    w->n += w->n < RR_LOADS_HIST;
+    v4d nx = v4splat(0.0);
+    w->next_ok = loads_extrap4(w, &nx);
+    memcpy(w->next, &nx, sizeof nx);
+}
+
 /* The first half of the path: the loads predicted for this derivative (zp; a lifted wheel's
  * 0), where the path applies (1), else 0 with nothing written. They need nothing of the
  * derivative, so the caller evaluates the tyres at them (the four-lane kernel, sim_tyre_v4.h, at
@@ -127,7 +145,9 @@ static RR_V4_INLINE int loads_extrap4(const rr_loads_warm *w, v4d *out) {
 static RR_V4_INLINE int rr_loads_predict(const rr_model *m, rr_model_cache *c, double zp[4]) {
     rr_loads_warm *warm = &c->loads;
     v4d zp0;
-    if (!((warm->fast > 0 || rr_loads_fast_init(m, c)) && loads_extrap4(warm, &zp0)))
+    if (warm->next_ok) /* taken after the last solve (loads_push4) */
+        zp0 = v4load(warm->next);
+    else if (!((warm->fast > 0 || rr_loads_fast_init(m, c)) && loads_extrap4(warm, &zp0)))
         return 0;
     const v4d z = v4sel(zp0 > v4splat(0.0), zp0, v4splat(0.0));
     memcpy(zp, &z, sizeof z);
@@ -196,9 +216,7 @@ static RR_V4_INLINE int rr_loads_accept(const rr_model *m, rr_model_cache *c, do
                        v4splat(0.0), 1.0, x, o))
             return 0;
     }
-    double fz[4];
-    memcpy(fz, &o->fz, sizeof fz);
-    rr_loads_push(warm, x, fz);
+    loads_push4(warm, x[0], x[1], o->fz);
     warm->solves++;
     warm->linear++;
     return 1;
