@@ -21,6 +21,9 @@
  * bound less often), each within 3.5e-10 of a 1e-14 Newton reference in every scene. Needs 7 period
  * < RR_LOADS_HIST. */
 #define RR_LOADS_STEPS 7
+/* The period of that prediction: RK4's four solves per step (other periods, and none, take
+ * rr_solve_loads). */
+#define RR_LOADS_FAST_PERIOD 4
 typedef struct rr_loads_warm {
     double last[6];             /* the newest solve */
     double d[RR_LOADS_HIST][6]; /* increments, a ring: rr_loads_diff */

@@ -103,18 +103,17 @@ static RR_V4_INLINE int loads_lin(const rr_loads_coef *kc, const rr_loads_warm *
 /* rr_loads_extrap over RR_LOADS_STEPS steps for the four loads (lanes 2..5), four lanes at once:
  * the same sums in the same order, so the same bits. 1 with *out set, else 0. */
 static RR_V4_INLINE int loads_extrap4(const rr_loads_warm *w, v4d *out) {
-    const int p = w->period, steps = RR_LOADS_STEPS;
-    if (!(p > 0 && steps * p < RR_LOADS_HIST && w->n > steps * p))
+    /* RK4's four solves per step, the one period of the path (rr_loads_fast_init) */
+    enum { P = RR_LOADS_FAST_PERIOD, STEPS = RR_LOADS_STEPS };
+    _Static_assert(STEPS * P < RR_LOADS_HIST, "the ring holds the seven steps");
+    if (!(w->period == P && w->n > STEPS * P))
         return 0;
     /* (-1)^(j+1) binomial(7, j), the values rr_loads_extrap's recurrence gives */
-    static const double cj[RR_LOADS_STEPS] = {7.0, -21.0, 35.0, -35.0, 21.0, -7.0, 1.0};
-    _Static_assert(RR_LOADS_STEPS == 7, "loads_extrap4's coefficients are those of seven steps");
+    static const double cj[STEPS] = {7.0, -21.0, 35.0, -35.0, 21.0, -7.0, 1.0};
+    _Static_assert(STEPS == 7, "loads_extrap4's coefficients are those of seven steps");
     v4d acc = v4splat(0.0);
-    int at = w->head + 1;
-    for (int j = 0; j < steps; j++) {
-        at -= p;
-        acc += v4splat(cj[j]) * v4load(w->d[at & (RR_LOADS_HIST - 1)] + 2);
-    }
+    for (int j = 0; j < STEPS; j++)
+        acc += v4splat(cj[j]) * v4load(w->d[(w->head + 1 - P * (j + 1)) & (RR_LOADS_HIST - 1)] + 2);
     *out = acc + v4load(rr_loads_newest(w) + 2);
     return 1;
 }

@@ -222,12 +222,12 @@ int rr_loads_fast_init(const rr_model *m, rr_model_cache *c) {
     rr_loads_warm *w = &c->loads;
     if (w->fast != 0)
         return w->fast > 0;
-    if (m->opts.load_path == RR_LOAD_PAPER || m->opts.slip != RR_SLIP_PAPER || !c->axles.lean) {
+    if (m->opts.load_path == RR_LOAD_PAPER || m->opts.slip != RR_SLIP_PAPER || !c->axles.lean ||
+        w->period != RR_LOADS_FAST_PERIOD) { /* the period is set before a run's first solve */
         w->fast = -1;
         return 0;
     }
-    if (!(w->period > 0 && RR_LOADS_STEPS * w->period < RR_LOADS_HIST &&
-          w->n > RR_LOADS_STEPS * w->period))
+    if (!(w->n > RR_LOADS_STEPS * w->period))
         return 0; /* not yet: the prediction needs the history */
     loads_curvature(m, c, w);
     return w->fast > 0;
