@@ -62,11 +62,9 @@ typedef struct rr_loads_v4 {
 /* The linear couple equations above with the forces fy, mz at the predicted loads zp and the
  * slopes dfy, dmz (their error bound eps_i, 0 for the slopes at zp); 1 with *o and x set where the
  * bound is within the share tf of the tolerance, else 0. Four lanes: the wheels. */
-static RR_V4_INLINE int loads_lin(const rr_loads_coef *kc, const rr_loads_warm *warm,
-                                  const double f0[4], const double cd[4], v4d zp, v4d fy, v4d mz,
-                                  v4d dfy, v4d dmz, v4d eps, double tf, double x[2],
-                                  rr_loads_v4 *o) {
-    const v4d f0v = v4load(f0), cdv = v4load(cd);
+static RR_V4_INLINE int loads_lin(const rr_loads_coef *kc, const rr_loads_warm *warm, v4d f0v,
+                                  v4d cdv, v4d zp, v4d fy, v4d mz, v4d dfy, v4d dmz, v4d eps,
+                                  double tf, double x[2], rr_loads_v4 *o) {
     const v4d t = cdv * (fy + dfy * (f0v - zp)), u = cdv * dfy;
     const double A0 = t[0] + t[1], A1 = t[2] + t[3], sig0 = u[0] - u[1], sig1 = u[2] - u[3];
     const double(*g)[2] = kc->g;
@@ -166,6 +164,9 @@ static RR_V4_INLINE int rr_loads_accept(const rr_model *m, rr_model_cache *c, do
     rr_loads_warm *warm = &c->loads;
     const v4d zp = v4load(zpa);
     const rr_loads_coef kc = rr_loads_coeffs(m, c, h_rc, f0);
+    /* built from the elements (registers where the caller's arrays are): a vector load of four
+     * values just stored one by one would wait for the stores */
+    const v4d f0v = {f0[0], f0[1], f0[2], f0[3]}, cdv = {cd[0], cd[1], cd[2], cd[3]};
     double x[2];
     warm->evals++;
     /* first the slopes of the last linearisation point, where each wheel is loaded or lifted at
@@ -180,8 +181,8 @@ static RR_V4_INLINE int rr_loads_accept(const rr_model *m, rr_model_cache *c, do
                                          warm->kfa[1] * fabs(al[1] - warm->ref_al[1]) +
                                              warm->kfg[1] * fabs(ga[1] - warm->ref_ga[1])),
                               v4splat(0.0)); /* a wheel lifted at both: no force, no slope */
-        stale = loads_lin(&kc, warm, f0, cd, zp, v4load(fy_p), v4load(mz_p), v4load(warm->ref_dfy),
-                          v4load(warm->ref_dmz), eps, RR_LOADS_STALE, x, o);
+        stale = loads_lin(&kc, warm, f0v, cdv, zp, v4load(fy_p), v4load(mz_p),
+                          v4load(warm->ref_dfy), v4load(warm->ref_dmz), eps, RR_LOADS_STALE, x, o);
     }
     if (!stale) { /* new slopes at zp, by the chain rule: the linearisation exact to first order */
         rr_tyre_force tf[4];
@@ -211,7 +212,7 @@ static RR_V4_INLINE int rr_loads_accept(const rr_model *m, rr_model_cache *c, do
         }
         warm->slopes++;
         warm->evals++;
-        if (!loads_lin(&kc, warm, f0, cd, zp, v4load(fy), v4load(mz), v4load(dfy), v4load(dmz),
+        if (!loads_lin(&kc, warm, f0v, cdv, zp, v4load(fy), v4load(mz), v4load(dfy), v4load(dmz),
                        v4splat(0.0), 1.0, x, o))
             return 0;
     }
