@@ -225,6 +225,15 @@ static inline double cos_i(double x) { /* rr_fast_cos, inlined in the hot paths 
 }
 double rr_fast_cos(double x) { return cos_i(x); }
 
+/* sin and cos of x = n pi/2 + r from s = sin r, c = cos r (n mod 4) */
+static inline void sincos_quadrant(unsigned n, double s, double c, double *sn, double *cs) {
+    *sn = (n & 1u) ? c : s;
+    *cs = (n & 1u) ? s : c;
+    if (n & 2u)
+        *sn = -*sn;
+    if ((n + 1u) & 2u)
+        *cs = -*cs;
+}
 static inline void sincos_i(double x, double *sn, double *cs) { /* rr_fast_sincos, inlined */
     if (fabs(x) < RR_PIO4_) {
         *sn = ksin(x);
@@ -244,13 +253,7 @@ static inline void sincos_i(double x, double *sn, double *cs) { /* rr_fast_sinco
     }
     double r;
     unsigned n = reduce_pio2(x, &r);
-    double s = ksin(r), c = kcos(r);
-    *sn = (n & 1u) ? c : s;
-    *cs = (n & 1u) ? s : c;
-    if (n & 2u)
-        *sn = -*sn;
-    if ((n + 1u) & 2u)
-        *cs = -*cs;
+    sincos_quadrant(n, ksin(r), kcos(r), sn, cs);
 }
 void rr_fast_sincos(double x, double *sn, double *cs) { sincos_i(x, sn, cs); }
 
@@ -296,20 +299,12 @@ void rr_fast_sincos3_1(double x0, double x1, double x2, double y, double sn[4], 
             sn[3] = copysign(c, y);
             cs[3] = -s;
         } else if (mode == 2) {
-            sn[3] = (n & 1u) ? c : s;
-            cs[3] = (n & 1u) ? s : c;
-            if (n & 2u)
-                sn[3] = -sn[3];
-            if ((n + 1u) & 2u)
-                cs[3] = -cs[3];
+            sincos_quadrant(n, s, c, &sn[3], &cs[3]);
         }
         return;
     }
 #endif
-    sincos_i(x0, &sn[0], &cs[0]);
-    sincos_i(x1, &sn[1], &cs[1]);
-    sincos_i(x2, &sn[2], &cs[2]);
-    sincos_i(y, &sn[3], &cs[3]);
+    rr_fast_sincos4(x0, x1, x2, y, sn, cs); /* lane by lane where a lane is not small */
 }
 void rr_fast_sincos_n(int n, const double *x, double *sn, double *cs) {
     int i = 0;
