@@ -90,9 +90,15 @@ static int one_run(const rr_model *m, rr_traj *tr, rr_run_result *res, double *e
     return 0;
 }
 
+static int cmp_double(const void *a, const void *b) {
+    const double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
 /* "models": the three variants in turn, runs rounds, each one's best thread CPU time per step
- * and the ratios to the free model's, all from this one process (the machine's load moves
- * between processes more than within a round). */
+ * and the ratios to the free model's, all from this one process: the ratio of the bests, and the
+ * median of the rounds' own ratios (each round's three runs lie close in time, so the load a
+ * shared machine moves between them cancels in its ratio). */
 static int bench_models(int runs, const char *tyre) {
     static const char *const vs[3] = {"free", "frozen", "3dof"};
     rr_model m[3];
@@ -103,33 +109,46 @@ static int bench_models(int runs, const char *tyre) {
     if (rr_traj_init(&tr, 2600) != RR_OK)
         return 2;
     rr_run_result *res = calloc(1, sizeof *res);
+    double *ratio = calloc(2 * (size_t)runs, sizeof *ratio); /* frozen, 3dof per round */
     double best[3] = {INFINITY, INFINITY, INFINITY};
     long steps[3] = {0, 0, 0};
     uint64_t fp[3] = {0, 0, 0};
-    for (int r = 0; r < runs; r++)
-        for (int k = 0; k < 3; k++) {
-            double el, cpu;
-            if (!res || one_run(&m[k], &tr, res, &el, &cpu)) {
-                free(res);
-                rr_traj_free(&tr);
-                return 2;
-            }
-            best[k] = fmin(best[k], cpu);
+    int rc = res && ratio ? 0 : 2;
+    for (int r = 0; r < runs && !rc; r++) {
+        double t[3];
+        for (int k = 0; k < 3 && !rc; k++) {
+            double el;
+            rc = one_run(&m[k], &tr, res, &el, &t[k]);
+            t[k] /= (double)res->n_steps;
+            best[k] = fmin(best[k], t[k]);
             steps[k] = res->n_steps;
             fp[k] = traj_fingerprint(&tr);
         }
-    printf("bench_sim models: free, frozen and 3-DOF in turn, %d rounds, MF (%s), RK4 1 ms, the "
-           "25 s sine\n",
-           runs, strrchr(tyre, '/') ? strrchr(tyre, '/') + 1 : tyre);
-    for (int k = 0; k < 3; k++)
-        printf("  %-6s %5.0f ns per step on the thread's CPU time (best), %.2fx the free model's, "
-               "%.0fx real time; fingerprint %016llx\n",
-               vs[k], 1e9 * best[k] / (double)steps[k],
-               (best[k] / (double)steps[k]) / (best[0] / (double)steps[0]), 25.0 / best[k],
-               (unsigned long long)fp[k]);
+        ratio[r] = t[1] / t[0];
+        ratio[runs + r] = t[2] / t[0];
+    }
+    if (!rc) {
+        qsort(ratio, (size_t)runs, sizeof *ratio, cmp_double);
+        qsort(ratio + runs, (size_t)runs, sizeof *ratio, cmp_double);
+        printf("bench_sim models: free, frozen and 3-DOF in turn, %d rounds, MF (%s), RK4 1 ms, "
+               "the 25 s sine\n",
+               runs, strrchr(tyre, '/') ? strrchr(tyre, '/') + 1 : tyre);
+        for (int k = 0; k < 3; k++) {
+            printf("  %-6s %5.0f ns per step on the thread's CPU time (best), %.0fx real time",
+                   vs[k], 1e9 * best[k], 25.0 / (best[k] * (double)steps[k]));
+            if (k > 0) {
+                const double *rk = ratio + (k - 1) * runs;
+                printf("; %.2fx the free model's (bests), %.2fx (median of the rounds)",
+                       best[k] / best[0],
+                       runs % 2 ? rk[runs / 2] : 0.5 * (rk[runs / 2 - 1] + rk[runs / 2]));
+            }
+            printf("; fingerprint %016llx\n", (unsigned long long)fp[k]);
+        }
+    }
+    free(ratio);
     free(res);
     rr_traj_free(&tr);
-    return 0;
+    return rc;
 }
 
 int main(int argc, char **argv) {
