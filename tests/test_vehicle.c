@@ -747,13 +747,14 @@ static void test_load_solve_residual(void) {
     RR_CHECK(worst_old > 1e-6); /* what the solve replaced did not satisfy the equations */
 }
 
-/* rr_loads (sim_loads_v4.h), the models' path: a run's solves in RK4's order (period 4; the
- * loads, slips and cambers smooth functions of each stage's time, k2 and k3 at the same time with
- * states apart by a small stage term), up to and across wheel lift. Each result is re-evaluated
- * against its own equations (loads_residual, the tyres taken afresh at the returned loads: within
- * the solve's tolerance, 1e-12 of the axle load) and against a cold Newton solve of the same inputs
- * (the same root, within the tolerance's reach); past the warm-up the prediction takes the solves
- * (one evaluation, no Newton iteration), most of them on earlier slopes. */
+/* rr_loads_predict_forces and rr_loads_finish (sim_loads_v4.h), the models' path: a run's solves in
+ * RK4's order (period 4; the loads, slips and cambers smooth functions of each stage's time, k2 and
+ * k3 at the same time with states apart by a small stage term), up to and across wheel lift. Each
+ * result is re-evaluated against its own equations (loads_residual, the tyres taken afresh at the
+ * returned loads: within the solve's tolerance, 1e-12 of the axle load) and against a cold Newton
+ * solve of the same inputs (the same root, within the tolerance's reach); past the warm-up the
+ * prediction takes the solves (one evaluation, no Newton iteration), most of them on earlier
+ * slopes. */
 static void test_load_solve_fast(void) {
     /* the lean MF 6.1 set (the four-lane kernel, chain-rule slopes) and a full one, which keeps
      * the Newton iteration (its clamps leave no curvature bound: rr_loads_fast_init) */
@@ -792,17 +793,25 @@ static void test_load_solve_fast(void) {
                 f0[i] = c.fz0[i] * (1.0 + ((i & 1) ? tr : -tr) * (i < 2 ? 0.85 : 1.0));
             }
             const double h = m.veh.hra + (kind ? 0.0 : 0.004 * sin(wt));
-            rr_wheel_loads w, wc;
-            rr_loads(&m, &c, h, f0, al, ga, cd, sd, &w);
-            RR_CHECK(w.converged == 1);
-            worst = fmax(worst, loads_residual(&m, &c, h, f0, al, ga, cd, sd, w.fz, w.J));
+            /* the models' path: the prediction and the tyres there, then the solve */
+            double zp[4], fyp[4], mzp[4], fz[4], fy[4], mz[4], fy_sv[4], J[4];
+            const int lin = rr_loads_predict_forces(&m, &c, al, ga, zp, fyp, mzp);
+            RR_CHECK(
+                rr_loads_finish(&m, &c, h, f0, al, ga, cd, sd, lin, zp, fyp, mzp, fz, fy, mz) == 1);
+            for (int i = 0; i < 4;
+                 i++) /* the couples of the returned forces, as the solve has them */
+                fy_sv[i] = fy[i] * cd[i];
+            const rr_loads_coef kc = rr_loads_coeffs(&m, &c, h, f0);
+            rr_loads_couple((const double(*)[2])kc.g, fy_sv, J);
+            worst = fmax(worst, loads_residual(&m, &c, h, f0, al, ga, cd, sd, fz, J));
+            rr_wheel_loads wc;
             rr_loads_warm cold;
             memset(&cold, 0, sizeof cold);
             RR_CHECK(rr_solve_loads(&m, &c, h, f0, al, ga, cd, sd, &cold, &wc) == 1);
             for (int i = 0; i < 4; i++) {
                 const double scale = fabs(f0[i & ~1]) + fabs(f0[i | 1]);
-                worst_cold = fmax(worst_cold, fabs(w.fz[i] - wc.fz[i]) / scale);
-                n_lift += w.fz[i] == 0.0;
+                worst_cold = fmax(worst_cold, fabs(fz[i] - wc.fz[i]) / scale);
+                n_lift += fz[i] == 0.0;
             }
             n++;
         }

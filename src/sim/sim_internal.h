@@ -330,10 +330,10 @@ int rr_solve_loads(const rr_model *m, const rr_model_cache *c, double h_rc, cons
                    const double sd[4], rr_loads_warm *warm, rr_wheel_loads *w);
 
 /* rr_solve_loads with its warm start in c and only the loads and forces kept (the models'
- * fallback from rr_loads_accept; a call, off the derivative's inlined path). */
-void rr_solve_loads_forces(const rr_model *m, rr_model_cache *c, double h_rc, const double f0[4],
-                           const double alpha[4], const double gamma[4], const double cd[4],
-                           const double sd[4], double fz[4], double fy[4], double mz[4]);
+ * fallback from rr_loads_accept; a call, off the derivative's inlined path); its converged. */
+int rr_solve_loads_forces(const rr_model *m, rr_model_cache *c, double h_rc, const double f0[4],
+                          const double alpha[4], const double gamma[4], const double cd[4],
+                          const double sd[4], double fz[4], double fy[4], double mz[4]);
 
 /* 1 if rr_loads_accept applies to the run, measuring the tyres' bounds (rr_loads_warm) once the
  * history for its prediction is in; 0 not (yet) (sim_wheel.c). Only the lean MF 6.1 sets of the

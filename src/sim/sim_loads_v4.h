@@ -47,6 +47,13 @@
 #include "sim_internal.h"
 #include "sim_tyre_v4.h"
 
+/* always inline where the four-lane path exists (the derivative is one function) */
+#if defined(__GNUC__)
+#define RR_LOADS_INLINE_ RR_V4_INLINE
+#else
+#define RR_LOADS_INLINE_ inline
+#endif
+
 #if defined(__GNUC__)
 /* The share of the tolerance the bound may take with slopes from an earlier point. Measured with
  * the five-step prediction: at the whole tolerance the frozen 9-DOF in the paper's sine at Ks x1.4
@@ -231,15 +238,10 @@ static inline int rr_loads_predict(const rr_model *m, rr_model_cache *c, double 
 /* rr_loads_predict with the tyres evaluated at the predicted loads (the four-lane kernel; mz 0
  * without the aligning moment): 1, or 0 where the path does not apply. alpha, gamma paired per
  * axle where it does (the paper's slip). */
-#if defined(__GNUC__)
-#define RR_LOADS_INLINE_ RR_V4_INLINE
-#else
-#define RR_LOADS_INLINE_ inline
-#endif
 static RR_LOADS_INLINE_ int rr_loads_predict_forces(const rr_model *m, rr_model_cache *c,
                                                     const double alpha[4], const double gamma[4],
                                                     double zp[4], double fy[4], double mz[4]) {
-    int lin = m->opts.slip == RR_SLIP_PAPER && rr_loads_predict(m, c, zp);
+    int lin = rr_loads_predict(m, c, zp); /* only with the paper's slip (rr_loads_fast_init) */
 #if defined(__GNUC__)
     if (lin) {
         const double al[2] = {alpha[0], alpha[2]}, ga[2] = {gamma[0], gamma[2]};
@@ -255,13 +257,15 @@ static RR_LOADS_INLINE_ int rr_loads_predict_forces(const rr_model *m, rr_model_
 
 /* The tyre loads of the frozen 9-DOF and 3-DOF models and the forces there: rr_loads_accept where
  * lin (the loads predicted and the tyres evaluated at them: zp, fy_p, mz_p), else rr_solve_loads
- * (rr_solve_loads_forces). fz, fy, mz may be zp, fy_p, mz_p (in place). */
-static RR_LOADS_INLINE_ void rr_loads_finish(const rr_model *m, rr_model_cache *c, double h_rc,
-                                             const double f0[4], const double alpha[4],
-                                             const double gamma[4], const double cd[4],
-                                             const double sd[4], int lin, const double zp[4],
-                                             const double fy_p[4], const double mz_p[4],
-                                             double fz[4], double fy[4], double mz[4]) {
+ * (rr_solve_loads_forces). fz, fy, mz may be zp, fy_p, mz_p (in place). 1 where the loads meet
+ * the tolerance (the linear path always; rr_solve_loads' converged). The models' path, which the
+ * tests call too (test_vehicle: rr_loads_predict_forces, then this). */
+static RR_LOADS_INLINE_ int rr_loads_finish(const rr_model *m, rr_model_cache *c, double h_rc,
+                                            const double f0[4], const double alpha[4],
+                                            const double gamma[4], const double cd[4],
+                                            const double sd[4], int lin, const double zp[4],
+                                            const double fy_p[4], const double mz_p[4],
+                                            double fz[4], double fy[4], double mz[4]) {
 #if defined(__GNUC__)
     const double al[2] = {alpha[0], alpha[2]}, ga[2] = {gamma[0], gamma[2]};
     rr_loads_v4 o;
@@ -269,45 +273,12 @@ static RR_LOADS_INLINE_ void rr_loads_finish(const rr_model *m, rr_model_cache *
         memcpy(fz, &o.fz, sizeof o.fz);
         memcpy(fy, &o.fy, sizeof o.fy);
         memcpy(mz, &o.mz, sizeof o.mz);
-        return;
+        return 1;
     }
 #else
     (void)lin, (void)zp, (void)fy_p, (void)mz_p;
 #endif
-    rr_solve_loads_forces(m, c, h_rc, f0, alpha, gamma, cd, sd, fz, fy, mz);
-}
-
-/* The whole path in one call with rr_solve_loads' result (tests): rr_loads_predict_forces, then
- * rr_loads_accept (w completed from its loads and forces: J = G(S) of them, one evaluation) or
- * rr_solve_loads. */
-static inline void rr_loads(const rr_model *m, rr_model_cache *c, double h_rc, const double f0[4],
-                            const double alpha[4], const double gamma[4], const double cd[4],
-                            const double sd[4], rr_wheel_loads *w) {
-    double zp[4], fy[4], mz[4];
-    const int lin = rr_loads_predict_forces(m, c, alpha, gamma, zp, fy, mz);
-#if defined(__GNUC__)
-    const double al[2] = {alpha[0], alpha[2]}, ga[2] = {gamma[0], gamma[2]};
-    rr_loads_v4 o;
-    if (lin && rr_loads_accept(m, c, h_rc, f0, al, ga, cd, zp, fy, mz, &o)) {
-        memcpy(w->fz, &o.fz, sizeof o.fz);
-        memcpy(w->fy, &o.fy, sizeof o.fy);
-        memcpy(w->mz, &o.mz, sizeof o.mz);
-        for (int i = 0; i < 4; i++) {
-            w->fy_sv[i] = w->fy[i] * cd[i];
-            w->fx_sv[i] = -w->fy[i] * sd[i];
-        }
-        const rr_loads_coef kc = rr_loads_coeffs(m, c, h_rc, f0);
-        rr_loads_couple(kc.g, w->fy_sv, w->J);
-        w->res[0] = rr_loads_newest(&c->loads)[0] - w->J[0];
-        w->res[1] = rr_loads_newest(&c->loads)[1] - w->J[2];
-        w->iters = 1;
-        w->converged = 1;
-        return;
-    }
-#else
-    (void)lin;
-#endif
-    rr_solve_loads(m, c, h_rc, f0, alpha, gamma, cd, sd, &c->loads, w);
+    return rr_solve_loads_forces(m, c, h_rc, f0, alpha, gamma, cd, sd, fz, fy, mz);
 }
 
 #endif

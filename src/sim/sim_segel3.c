@@ -96,7 +96,7 @@ RR_SIM_CLONES int rr_segel_derivs(const rr_model *m, rr_model_cache *mc, const d
         }
     }
     double fz[4], fy[4], mz[4], fy_sv[4], fx_sv[4];
-    rr_loads_finish(m, mc, veh->hra, f0, alpha, gam, cd, sd, lin, zp, fyp, mzp, fz, fy, mz);
+    (void)rr_loads_finish(m, mc, veh->hra, f0, alpha, gam, cd, sd, lin, zp, fyp, mzp, fz, fy, mz);
     for (int i = 0; i < 4; i++) { /* as rr_solve_loads takes them */
         fy_sv[i] = fy[i] * cd[i];
         fx_sv[i] = -fy[i] * sd[i];

@@ -294,7 +294,7 @@ static RR_ALWAYS_INLINE_ int derivs9_body(const rr_model *m, rr_model_cache *c,
         const double cd4[4] = {cd[0], cd[0], cd[1], cd[1]}, sd4[4] = {sd[0], sd[0], sd[1], sd[1]};
         for (int i = 0; i < 4; i++)
             f0[i] = fs_body[i] + veh->mu[i] * g;
-        rr_loads_finish(m, c, h_rc, f0, alpha, gam, cd4, sd4, lin, fz, fy, mz, fz, fy, mz);
+        (void)rr_loads_finish(m, c, h_rc, f0, alpha, gam, cd4, sd4, lin, fz, fy, mz, fz, fy, mz);
     }
     for (int i = 0; i < 4; i++) {
         fy_sv[i] = fy[i] * cd[i >> 1];

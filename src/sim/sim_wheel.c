@@ -436,14 +436,15 @@ void rr_wheel_outputs(rr_outputs *out, const double delta[4], const double fz[4]
     out->ltr = (L + R) > 0 ? (R - L) / (L + R) : 0.0;
 }
 
-void rr_solve_loads_forces(const rr_model *m, rr_model_cache *c, double h_rc, const double f0[4],
-                           const double alpha[4], const double gamma[4], const double cd[4],
-                           const double sd[4], double fz[4], double fy[4], double mz[4]) {
+int rr_solve_loads_forces(const rr_model *m, rr_model_cache *c, double h_rc, const double f0[4],
+                          const double alpha[4], const double gamma[4], const double cd[4],
+                          const double sd[4], double fz[4], double fy[4], double mz[4]) {
     rr_wheel_loads w;
-    rr_solve_loads(m, c, h_rc, f0, alpha, gamma, cd, sd, &c->loads, &w);
+    const int converged = rr_solve_loads(m, c, h_rc, f0, alpha, gamma, cd, sd, &c->loads, &w);
     for (int i = 0; i < 4; i++) {
         fz[i] = w.fz[i];
         fy[i] = w.fy[i];
         mz[i] = w.mz[i];
     }
+    return converged;
 }
